@@ -1,0 +1,556 @@
+//! The variable table: the one source of truth for a model's interface.
+//!
+//! A model declares its variables once, through [`TableBuilder`]; the same table drives the
+//! value checks of `fmi2Set*`/`fmi2Get*`, the generated `modelDescription.xml`, its GUID and the
+//! packaged documentation, so none of them can drift from another.
+//!
+//! Value references are the variables' positions in the table (0-based), unique across types.
+
+use std::fmt::Write as _;
+
+/// FMI 2.0 causality of a variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    Local,
+}
+
+impl Causality {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Causality::Parameter => "parameter",
+            Causality::CalculatedParameter => "calculatedParameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+            Causality::Local => "local",
+        }
+    }
+}
+
+/// FMI 2.0 variability of a variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Variability {
+    Constant,
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+impl Variability {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Variability::Constant => "constant",
+            Variability::Fixed => "fixed",
+            Variability::Tunable => "tunable",
+            Variability::Discrete => "discrete",
+            Variability::Continuous => "continuous",
+        }
+    }
+}
+
+/// FMI 2.0 `initial` attribute; `None` in [`Variable::initial`] means "not written" (inputs).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Initial {
+    Exact,
+    Approx,
+    Calculated,
+}
+
+impl Initial {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Initial::Exact => "exact",
+            Initial::Approx => "approx",
+            Initial::Calculated => "calculated",
+        }
+    }
+}
+
+/// An Enumeration type of the `TypeDefinitions`: items are numbered from 1 in the order given.
+#[derive(Clone, Debug, PartialEq)]
+pub struct EnumType {
+    pub name: &'static str,
+    pub description: &'static str,
+    /// (item name, item description); item `i` (0-based) has the value `i + 1`.
+    pub items: &'static [(&'static str, &'static str)],
+}
+
+impl EnumType {
+    /// The item's name for a value, if the value is an item.
+    pub fn item_name(&self, value: i32) -> Option<&'static str> {
+        usize::try_from(value)
+            .ok()
+            .and_then(|v| v.checked_sub(1))
+            .and_then(|i| self.items.get(i))
+            .map(|(n, _)| *n)
+    }
+
+    /// "1 = paper, 2 = custom", for error messages.
+    pub fn items_listing(&self) -> String {
+        let mut s = String::new();
+        for (i, (n, _)) in self.items.iter().enumerate() {
+            if i > 0 {
+                s.push_str(", ");
+            }
+            let _ = write!(s, "{} = {}", i + 1, n);
+        }
+        s
+    }
+}
+
+/// The base type of a variable, with its type-specific attributes.
+#[derive(Clone, Debug, PartialEq)]
+pub enum VarType {
+    Real {
+        unit: Option<&'static str>,
+        /// Inclusive bounds written to the model description and enforced on set.
+        min: Option<f64>,
+        max: Option<f64>,
+        /// Strict lower bound (`value > bound`), enforced on set; `min` is written to the XML.
+        greater_than: Option<f64>,
+        start: Option<f64>,
+    },
+    Integer {
+        min: Option<i32>,
+        max: Option<i32>,
+        start: Option<i32>,
+    },
+    Boolean {
+        start: Option<bool>,
+    },
+    Enumeration {
+        ty: &'static EnumType,
+        start: Option<i32>,
+    },
+}
+
+impl VarType {
+    /// The FMI getter/setter family this variable is accessed through.
+    pub fn access(&self) -> Access {
+        match self {
+            VarType::Real { .. } => Access::Real,
+            VarType::Integer { .. } | VarType::Enumeration { .. } => Access::Integer,
+            VarType::Boolean { .. } => Access::Boolean,
+        }
+    }
+
+    /// The start value as stored in the instance's value array (all types are held as f64;
+    /// every i32 and bool is exact in an f64).
+    pub fn start_value(&self) -> f64 {
+        match self {
+            VarType::Real { start, .. } => start.unwrap_or(0.0),
+            VarType::Integer { start, .. } => f64::from(start.unwrap_or(0)),
+            VarType::Boolean { start } => f64::from(u8::from(start.unwrap_or(false))),
+            VarType::Enumeration { start, .. } => f64::from(start.unwrap_or(1)),
+        }
+    }
+}
+
+/// Which `fmi2Get*`/`fmi2Set*` family a variable belongs to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Access {
+    Real,
+    Integer,
+    Boolean,
+    String,
+}
+
+impl Access {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Access::Real => "Real",
+            Access::Integer => "Integer",
+            Access::Boolean => "Boolean",
+            Access::String => "String",
+        }
+    }
+}
+
+/// Which inputs an output depends on directly (FMI `ModelStructure/Outputs`).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Dependencies {
+    /// No direct feedthrough: `dependencies=""`.
+    None,
+    /// Every input of the model.
+    AllInputs,
+    /// These inputs, by name.
+    Inputs(Vec<String>),
+}
+
+/// One scalar variable of the table.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Variable {
+    pub name: String,
+    pub description: String,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub initial: Option<Initial>,
+    pub ty: VarType,
+    /// For outputs: their direct dependencies.
+    pub dependencies: Dependencies,
+}
+
+impl Variable {
+    pub fn unit(&self) -> Option<&'static str> {
+        match self.ty {
+            VarType::Real { unit, .. } => unit,
+            _ => None,
+        }
+    }
+
+    /// May this variable be set before initialization and in initialization mode?
+    pub fn settable_before_init(&self) -> bool {
+        match self.causality {
+            Causality::Input => true,
+            Causality::Parameter => true,
+            Causality::Local | Causality::Output => {
+                self.variability != Variability::Constant
+                    && matches!(self.initial, Some(Initial::Exact | Initial::Approx))
+            }
+            Causality::CalculatedParameter => false,
+        }
+    }
+
+    /// May this variable be set after initialization (step complete)?
+    pub fn settable_after_init(&self) -> bool {
+        match self.causality {
+            Causality::Input => true,
+            Causality::Parameter => self.variability == Variability::Tunable,
+            _ => false,
+        }
+    }
+}
+
+/// The whole table of a model: its variables (value reference = index) and enumeration types.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct VariableTable {
+    pub variables: Vec<Variable>,
+    pub enum_types: Vec<&'static EnumType>,
+}
+
+impl VariableTable {
+    pub fn len(&self) -> usize {
+        self.variables.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.variables.is_empty()
+    }
+
+    pub fn get(&self, vr: u32) -> Option<&Variable> {
+        self.variables.get(vr as usize)
+    }
+
+    /// The value reference of a variable by name.
+    pub fn vr_of(&self, name: &str) -> Option<u32> {
+        self.variables
+            .iter()
+            .position(|v| v.name == name)
+            .map(|i| i as u32)
+    }
+
+    /// The start values, in value-reference order.
+    pub fn start_values(&self) -> Vec<f64> {
+        self.variables.iter().map(|v| v.ty.start_value()).collect()
+    }
+
+    /// Checks a value for a variable against its declared type, bounds and items.
+    /// Returns a message naming the variable when the value is refused.
+    pub fn check_value(&self, var: &Variable, value: f64) -> Result<(), String> {
+        match &var.ty {
+            VarType::Real {
+                min,
+                max,
+                greater_than,
+                ..
+            } => {
+                if !value.is_finite()
+                    && matches!(var.causality, Causality::Input | Causality::Parameter)
+                {
+                    return Err(format!(
+                        "{} = {}: a non-finite value is not accepted for an {}",
+                        var.name,
+                        value,
+                        var.causality.as_str()
+                    ));
+                }
+                if let Some(g) = greater_than {
+                    if value <= *g {
+                        return Err(format!("{} = {}: must be > {}", var.name, value, g));
+                    }
+                }
+                if let Some(m) = min {
+                    if value < *m {
+                        return Err(format!("{} = {}: must be >= {}", var.name, value, m));
+                    }
+                }
+                if let Some(m) = max {
+                    if value > *m {
+                        return Err(format!("{} = {}: must be <= {}", var.name, value, m));
+                    }
+                }
+                Ok(())
+            }
+            VarType::Integer { min, max, .. } => {
+                let v = value as i32;
+                if let Some(m) = min {
+                    if v < *m {
+                        return Err(format!("{} = {}: must be >= {}", var.name, v, m));
+                    }
+                }
+                if let Some(m) = max {
+                    if v > *m {
+                        return Err(format!("{} = {}: must be <= {}", var.name, v, m));
+                    }
+                }
+                Ok(())
+            }
+            VarType::Enumeration { ty, .. } => {
+                if ty.item_name(value as i32).is_none() {
+                    return Err(format!(
+                        "{} = {}: not an item of the enumeration {} (items: {})",
+                        var.name,
+                        value as i32,
+                        ty.name,
+                        ty.items_listing()
+                    ));
+                }
+                Ok(())
+            }
+            VarType::Boolean { .. } => Ok(()),
+        }
+    }
+}
+
+/// Declares the variables of a model. Each declaring call returns the value reference the
+/// model keeps, so a model addresses its variables by handles taken from the same table.
+#[derive(Debug, Default)]
+pub struct TableBuilder {
+    table: VariableTable,
+}
+
+/// A value reference handed to the model (the variable's index in the table).
+pub type Vr = usize;
+
+impl TableBuilder {
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    fn push(&mut self, v: Variable) -> Vr {
+        assert!(
+            self.table.variables.iter().all(|x| x.name != v.name),
+            "variable {} declared twice",
+            v.name
+        );
+        if let VarType::Enumeration { ty, .. } = v.ty {
+            if !self.table.enum_types.iter().any(|t| t.name == ty.name) {
+                self.table.enum_types.push(ty);
+            }
+        }
+        self.table.variables.push(v);
+        self.table.variables.len() - 1
+    }
+
+    /// A continuous Real input with a start value.
+    pub fn real_input(&mut self, name: &str, unit: &'static str, start: f64, desc: &str) -> Vr {
+        self.push(Variable {
+            name: name.into(),
+            description: desc.into(),
+            causality: Causality::Input,
+            variability: Variability::Continuous,
+            initial: None,
+            ty: VarType::Real {
+                unit: unit_opt(unit),
+                min: None,
+                max: None,
+                greater_than: None,
+                start: Some(start),
+            },
+            dependencies: Dependencies::None,
+        })
+    }
+
+    /// A continuous Real output, calculated by the model.
+    pub fn real_output(
+        &mut self,
+        name: &str,
+        unit: &'static str,
+        deps: Dependencies,
+        desc: &str,
+    ) -> Vr {
+        self.push(Variable {
+            name: name.into(),
+            description: desc.into(),
+            causality: Causality::Output,
+            variability: Variability::Continuous,
+            initial: Some(Initial::Calculated),
+            ty: VarType::Real {
+                unit: unit_opt(unit),
+                min: None,
+                max: None,
+                greater_than: None,
+                start: None,
+            },
+            dependencies: deps,
+        })
+    }
+
+    /// A fixed Real parameter; refine its bounds with [`ParamBounds`].
+    pub fn real_parameter(
+        &mut self,
+        name: &str,
+        unit: &'static str,
+        start: f64,
+        bounds: ParamBounds,
+        desc: &str,
+    ) -> Vr {
+        let (min, greater_than) = match bounds {
+            ParamBounds::Any => (None, None),
+            ParamBounds::Positive => (Some(0.0), Some(0.0)),
+            ParamBounds::NonNegative => (Some(0.0), None),
+            ParamBounds::GreaterThan(g) => (Some(g), Some(g)),
+            ParamBounds::AtLeast(m) => (Some(m), None),
+        };
+        self.push(Variable {
+            name: name.into(),
+            description: desc.into(),
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: Some(Initial::Exact),
+            ty: VarType::Real {
+                unit: unit_opt(unit),
+                min,
+                max: None,
+                greater_than,
+                start: Some(start),
+            },
+            dependencies: Dependencies::None,
+        })
+    }
+
+    /// A fixed Integer parameter with inclusive bounds.
+    pub fn integer_parameter(
+        &mut self,
+        name: &str,
+        start: i32,
+        min: i32,
+        max: i32,
+        desc: &str,
+    ) -> Vr {
+        self.push(Variable {
+            name: name.into(),
+            description: desc.into(),
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: Some(Initial::Exact),
+            ty: VarType::Integer {
+                min: Some(min),
+                max: Some(max),
+                start: Some(start),
+            },
+            dependencies: Dependencies::None,
+        })
+    }
+
+    /// A fixed Enumeration parameter whose start is the first item.
+    pub fn enum_parameter(&mut self, name: &str, ty: &'static EnumType, desc: &str) -> Vr {
+        assert!(!ty.items.is_empty(), "enumeration {} has no item", ty.name);
+        self.push(Variable {
+            name: name.into(),
+            description: desc.into(),
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: Some(Initial::Exact),
+            ty: VarType::Enumeration { ty, start: Some(1) },
+            dependencies: Dependencies::None,
+        })
+    }
+
+    pub fn finish(self) -> VariableTable {
+        let names: Vec<&str> = self
+            .table
+            .variables
+            .iter()
+            .filter(|v| v.causality == Causality::Input)
+            .map(|v| v.name.as_str())
+            .collect();
+        for v in &self.table.variables {
+            if let Dependencies::Inputs(deps) = &v.dependencies {
+                for d in deps {
+                    assert!(
+                        names.contains(&d.as_str()),
+                        "output {} depends on {}, which is no input",
+                        v.name,
+                        d
+                    );
+                }
+            }
+        }
+        self.table
+    }
+}
+
+/// The range of values a Real parameter accepts.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ParamBounds {
+    Any,
+    /// `> 0`.
+    Positive,
+    /// `>= 0`.
+    NonNegative,
+    /// `> bound`.
+    GreaterThan(f64),
+    /// `>= bound`.
+    AtLeast(f64),
+}
+
+fn unit_opt(unit: &'static str) -> Option<&'static str> {
+    if unit.is_empty() || unit == "-" || unit == "1" {
+        None
+    } else {
+        Some(unit)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    static MODE: EnumType = EnumType {
+        name: "Mode",
+        description: "",
+        items: &[("proposed", ""), ("reduced", "")],
+    };
+
+    #[test]
+    fn value_references_are_positions_and_checks_name_the_variable() {
+        let mut b = TableBuilder::new();
+        let k = b.real_parameter("k1", "1/s", 2.0, ParamBounds::Positive, "");
+        let m = b.enum_parameter("mode", &MODE, "");
+        let u = b.real_input("u", "N.m", 0.0, "");
+        let t = b.finish();
+        assert_eq!((k, m, u), (0, 1, 2));
+        assert_eq!(t.vr_of("mode"), Some(1));
+        let err = t.check_value(&t.variables[0], 0.0).unwrap_err();
+        assert!(err.contains("k1") && err.contains("> 0"), "{err}");
+        assert!(t.check_value(&t.variables[0], f64::NAN).is_err());
+        assert!(t.check_value(&t.variables[2], f64::INFINITY).is_err());
+        let err = t.check_value(&t.variables[1], 3.0).unwrap_err();
+        assert!(err.contains("1 = proposed, 2 = reduced"), "{err}");
+        assert!(t.check_value(&t.variables[1], 2.0).is_ok());
+        assert_eq!(t.start_values(), vec![2.0, 1.0, 0.0]);
+    }
+
+    #[test]
+    #[should_panic(expected = "declared twice")]
+    fn duplicate_names_are_refused() {
+        let mut b = TableBuilder::new();
+        b.real_input("u", "N.m", 0.0, "");
+        b.real_input("u", "N.m", 0.0, "");
+    }
+}

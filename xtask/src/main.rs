@@ -1,0 +1,184 @@
+//! `cargo xtask dist`: builds every FMU crate of the workspace in release mode and writes
+//! `target/fmu/<ModelName>.fmu` for each.
+//!
+//! An FMU crate is any workspace package with `[package.metadata.fmu] model-name = "..."`;
+//! its model description is `modelDescription/<ModelName>.xml` (generated from the crate's
+//! variable table and checked by the crate's own test), its documentation fragment
+//! `<crate>/doc/equations.html`. A new FMU crate needs nothing here.
+
+mod docs;
+mod md;
+
+use std::io::Write as _;
+use std::path::{Path, PathBuf};
+use std::process::{Command, ExitCode};
+
+use serde::Deserialize;
+
+#[derive(Deserialize)]
+struct Metadata {
+    packages: Vec<Package>,
+    workspace_root: PathBuf,
+    target_directory: PathBuf,
+}
+
+#[derive(Deserialize)]
+struct Package {
+    name: String,
+    manifest_path: PathBuf,
+    #[serde(default)]
+    metadata: Option<serde_json::Value>,
+}
+
+/// One FMU to package.
+struct FmuCrate {
+    package: String,
+    model_name: String,
+    dir: PathBuf,
+}
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let result = match args.first().map(String::as_str) {
+        Some("dist") => dist(),
+        _ => {
+            eprintln!(
+                "usage: cargo xtask dist\n\n  dist   build the FMU crates (release) and write target/fmu/<ModelName>.fmu"
+            );
+            return ExitCode::from(2);
+        }
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("xtask: error: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn cargo() -> Command {
+    Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()))
+}
+
+fn metadata() -> Result<Metadata, String> {
+    let out = cargo()
+        .args(["metadata", "--format-version", "1", "--no-deps"])
+        .output()
+        .map_err(|e| format!("cannot run cargo metadata: {e}"))?;
+    if !out.status.success() {
+        return Err(format!(
+            "cargo metadata failed: {}",
+            String::from_utf8_lossy(&out.stderr)
+        ));
+    }
+    serde_json::from_slice(&out.stdout).map_err(|e| format!("cannot read cargo metadata: {e}"))
+}
+
+fn fmu_crates(meta: &Metadata) -> Vec<FmuCrate> {
+    let mut v: Vec<FmuCrate> = meta
+        .packages
+        .iter()
+        .filter_map(|p| {
+            let name = p
+                .metadata
+                .as_ref()?
+                .get("fmu")?
+                .get("model-name")?
+                .as_str()?
+                .to_string();
+            Some(FmuCrate {
+                package: p.name.clone(),
+                model_name: name,
+                dir: p.manifest_path.parent()?.to_path_buf(),
+            })
+        })
+        .collect();
+    v.sort_by(|a, b| a.model_name.cmp(&b.model_name));
+    v
+}
+
+fn dist() -> Result<(), String> {
+    let meta = metadata()?;
+    let crates = fmu_crates(&meta);
+    if crates.is_empty() {
+        return Err("no workspace package declares [package.metadata.fmu] model-name".into());
+    }
+    let mut build = cargo();
+    build.args(["build", "--release", "--lib"]);
+    for c in &crates {
+        build.args(["-p", &c.package]);
+    }
+    let status = build
+        .status()
+        .map_err(|e| format!("cannot run cargo build: {e}"))?;
+    if !status.success() {
+        return Err("cargo build --release failed".into());
+    }
+    let out_dir = meta.target_directory.join("fmu");
+    std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
+    for c in &crates {
+        let fmu = package(&meta, c, &out_dir)?;
+        println!("wrote {}", fmu.display());
+    }
+    Ok(())
+}
+
+fn read(path: &Path) -> Result<String, String> {
+    std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+fn package(meta: &Metadata, c: &FmuCrate, out_dir: &Path) -> Result<PathBuf, String> {
+    let xml_path = meta
+        .workspace_root
+        .join("modelDescription")
+        .join(format!("{}.xml", c.model_name));
+    let xml = read(&xml_path)?;
+    let md = md::parse(&xml).map_err(|e| format!("{}: {e}", xml_path.display()))?;
+    if md.model_name != c.model_name {
+        return Err(format!(
+            "{}: modelName is {}, but {} declares {}",
+            xml_path.display(),
+            md.model_name,
+            c.package,
+            c.model_name
+        ));
+    }
+    let id = &md.co_simulation.model_identifier;
+    let lib = meta
+        .target_directory
+        .join("release")
+        .join(format!("lib{}.so", c.package.replace('-', "_")));
+    let binary = std::fs::read(&lib).map_err(|e| format!("{}: {e}", lib.display()))?;
+    let equations = read(&c.dir.join("doc").join("equations.html")).unwrap_or_default();
+    let html = docs::index_html(&md, &equations);
+
+    let fmu_path = out_dir.join(format!("{}.fmu", c.model_name));
+    let file =
+        std::fs::File::create(&fmu_path).map_err(|e| format!("{}: {e}", fmu_path.display()))?;
+    let mut zip = zip::ZipWriter::new(file);
+    // A fixed timestamp and fixed permissions keep the archive reproducible.
+    let opts = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated)
+        .last_modified_time(zip::DateTime::default())
+        .unix_permissions(0o644);
+    let entries: [(String, &[u8]); 3] = [
+        ("modelDescription.xml".into(), xml.as_bytes()),
+        (format!("binaries/linux64/{id}.so"), &binary),
+        ("documentation/index.html".into(), html.as_bytes()),
+    ];
+    for (name, data) in entries {
+        let o = if name.ends_with(".so") {
+            opts.unix_permissions(0o755)
+        } else {
+            opts
+        };
+        zip.start_file(name.as_str(), o)
+            .map_err(|e| format!("{}: {e}", fmu_path.display()))?;
+        zip.write_all(data)
+            .map_err(|e| format!("{}: {e}", fmu_path.display()))?;
+    }
+    zip.finish()
+        .map_err(|e| format!("{}: {e}", fmu_path.display()))?;
+    Ok(fmu_path)
+}
