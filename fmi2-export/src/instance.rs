@@ -252,14 +252,13 @@ impl<M: Fmi2Model> Instance<M> {
         }
         if self.state.outputs_stale {
             if let Some(m) = self.state.model.as_mut() {
-                m.calculate_outputs(
-                    &self.vars,
-                    &mut self.state.values,
-                    Point {
-                        time: self.state.time,
-                        inputs_set: self.state.inputs_set,
-                    },
-                );
+                let point = Point {
+                    time: self.state.time,
+                    inputs_set: self.state.inputs_set,
+                };
+                if let Err(e) = m.calculate_outputs(&self.vars, &mut self.state.values, point) {
+                    return Err(self.fail(format!("{function}: {e}")));
+                }
                 self.state.outputs_stale = false;
             }
         }
@@ -270,11 +269,13 @@ impl<M: Fmi2Model> Instance<M> {
     fn check_vrs(&self, function: &str, vrs: &[u32], access: Access) -> Result<(), Failure> {
         for &vr in vrs {
             match self.table.get(vr) {
-                None => return Err(Failure::error(format!(
+                None => {
+                    return Err(Failure::error(format!(
                     "{function}: unknown value reference {vr} (this FMU has {} variables, 0 .. {})",
                     self.table.len(),
                     self.table.len().saturating_sub(1)
-                ))),
+                )))
+                }
                 Some(v) if v.ty.access() != access => {
                     return Err(Failure::error(format!(
                         "{function}: value reference {vr} is {} ({}), not a {} variable",

@@ -118,8 +118,14 @@ pub trait Fmi2Model: Clone + Send + Serialize + DeserializeOwned + 'static {
 
     /// Writes the outputs for the current point into `values`, from the model's state and the
     /// current inputs. Called lazily before outputs are read; must not change what a later
-    /// `do_step` computes (a read is not an event).
-    fn calculate_outputs(&mut self, vars: &Self::Vars, values: &mut Values, point: Point);
+    /// `do_step` computes (a read is not an event). An error makes the read fail with
+    /// `fmi2Error` and the message.
+    fn calculate_outputs(
+        &mut self,
+        vars: &Self::Vars,
+        values: &mut Values,
+        point: Point,
+    ) -> Result<(), String>;
 
     /// Advances the model from `step.start` to `step.end` with the inputs held.
     /// Must not allocate, lock or print.

@@ -277,7 +277,12 @@ impl Fmi2Model for PlantFmu {
         Ok(PlantFmu { plant })
     }
 
-    fn calculate_outputs(&mut self, vars: &Vars, v: &mut Values, _point: Point) {
+    fn calculate_outputs(
+        &mut self,
+        vars: &Vars,
+        v: &mut Values,
+        _point: Point,
+    ) -> Result<(), String> {
         let x = *self.plant.state();
         v.set_real3(&vars.attitude, [x[0], x[1], x[2]]);
         v.set_real3(&vars.omega, [x[3], x[4], x[5]]);
@@ -289,6 +294,7 @@ impl Fmi2Model for PlantFmu {
         v.set_real3(&vars.f1_d1, truth.f1_d1);
         v.set_real3(&vars.f1_d2, truth.f1_d2);
         v.set_real3(&vars.f2_d1, truth.f2_d1);
+        Ok(())
     }
 
     fn do_step(

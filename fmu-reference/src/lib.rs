@@ -124,13 +124,19 @@ impl Fmi2Model for AttitudeReference {
         Ok(AttitudeReference { trajectory })
     }
 
-    fn calculate_outputs(&mut self, vars: &Vars, v: &mut Values, point: Point) {
+    fn calculate_outputs(
+        &mut self,
+        vars: &Vars,
+        v: &mut Values,
+        point: Point,
+    ) -> Result<(), String> {
         let jets = self.trajectory.at(point.time.seconds());
         for (a, jet) in jets.iter().enumerate() {
             for (k, x) in jet.iter().enumerate() {
                 v.set_real(vars.outputs[a][k], *x);
             }
         }
+        Ok(())
     }
 
     fn do_step(

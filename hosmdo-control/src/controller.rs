@@ -1,0 +1,746 @@
+//! The 3-channel attitude controller: three HOSMDOs and a law per channel, an optional
+//! virtual torque sensor, and the evaluate / commit / advance split the FMU timing needs.
+//!
+//! Channels: roll (phi, omega_x, tau_x, J_x), pitch (theta, omega_y, tau_y, J_y),
+//! yaw (psi, omega_z, tau_z, J_z).
+//!
+//! # Timing contract (equations.md, "When a sample is new")
+//!
+//! * [`AttitudeController::evaluate`] is pure: the outputs for a sample taken at t, computed
+//!   from the committed state, and the state that sample would commit. Call it as often as
+//!   the inputs change; the committed state never moves.
+//! * [`AttitudeController::commit`] makes one evaluation the committed state (the implicit
+//!   observers have then absorbed the sample) and pushes its command into the caller's delay
+//!   line (virtual sensor only).
+//! * [`AttitudeController::advance`] then moves the explicit observers (`euler`, `taylor`)
+//!   over the step with the sample held; for `implicit` it does nothing.
+//! * [`AttitudeController::update`] is the three in a row, for a plain fixed-rate loop.
+//!
+//! A step with no new sample calls neither evaluate nor commit: the outputs stay
+//! [`AttitudeController::outputs`], and a held sample is never absorbed twice.
+
+use crate::error::ControlError;
+use crate::laws::{
+    proposed_law, reduced_law, AxisReference, ChannelState, DisturbanceEstimates, FeedbackGains,
+};
+use crate::observer::{Discretization, HosmdoGains, HosmdoObserver};
+use crate::virtual_sensor::{CommandSample, VirtualTorqueSensor, DEFAULT_DELAY_CAPACITY};
+
+/// Which law computes u.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub enum ControlMode {
+    /// Eq. (30): designed with the actuator model; uses all three observers.
+    #[default]
+    Proposed,
+    /// Eq. (41): actuator ignored; HOSMDO3 unused (`f3_hat` = 0).
+    Reduced,
+}
+
+/// Where x3, the applied torque, comes from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub enum TorqueSource {
+    /// The `tau` inputs of the sample.
+    #[default]
+    Measured,
+    /// The actuator model run on the controller's own saturated commands (Remark 3); the
+    /// sample's torque is ignored.
+    VirtualSensor,
+}
+
+/// A channel.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub enum Axis {
+    /// phi, omega_x, tau_x.
+    Roll = 0,
+    /// theta, omega_y, tau_y.
+    Pitch = 1,
+    /// psi, omega_z, tau_z.
+    Yaw = 2,
+}
+
+impl Axis {
+    /// Roll, pitch, yaw: the order of every 3-array of this crate.
+    pub const ALL: [Axis; 3] = [Axis::Roll, Axis::Pitch, Axis::Yaw];
+
+    /// Index into the 3-arrays.
+    pub fn index(self) -> usize {
+        self as usize
+    }
+}
+
+/// Gains of one channel.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct AxisParams {
+    /// k1, k2, k3 (1/s); FMU `<axis>.k1` ...
+    pub feedback: FeedbackGains,
+    /// HOSMDO1 (f1, n = 3); FMU `<axis>.hosmdo1.beta0` .. `beta3`.
+    pub hosmdo1: HosmdoGains<3>,
+    /// HOSMDO2 (f2, n = 2); FMU `<axis>.hosmdo2.beta0` .. `beta2`.
+    pub hosmdo2: HosmdoGains<2>,
+    /// HOSMDO3 (f3, n = 2); FMU `<axis>.hosmdo3.beta0` .. `beta2`.
+    pub hosmdo3: HosmdoGains<2>,
+}
+
+impl AxisParams {
+    /// The paper's Table 1 (betas as magnitudes): k = (2, 8, 10).
+    pub const PAPER: Self = Self {
+        feedback: FeedbackGains {
+            k1: 2.0,
+            k2: 8.0,
+            k3: 10.0,
+        },
+        hosmdo1: HosmdoGains::new(10.0, [100.0, 100.0, 30.0]),
+        hosmdo2: HosmdoGains::new(1.0, [1.0, 0.1]),
+        hosmdo3: HosmdoGains::new(1.0, [0.1, 0.01]),
+    };
+}
+
+impl Default for AxisParams {
+    fn default() -> Self {
+        Self::PAPER
+    }
+}
+
+/// Everything the controller is designed on. `Default` is the paper's Section 5.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct ControllerParams {
+    /// Roll, pitch, yaw gains.
+    pub axes: [AxisParams; 3],
+    /// J_x, J_y, J_z (kg m^2).
+    pub inertia: [f64; 3],
+    /// T_a, actuator time constant (s).
+    pub actuator_time_constant: f64,
+    /// t_d, actuator transport delay (s); used by the virtual sensor only.
+    pub actuator_delay: f64,
+    /// `mode`.
+    pub mode: ControlMode,
+    /// `torque_source`.
+    pub torque_source: TorqueSource,
+    /// `discretization`.
+    pub discretization: Discretization,
+    /// u_max, per-axis command saturation (N m); 0 means none.
+    pub command_limit: f64,
+    /// tau_x_0, tau_y_0, tau_z_0 (N m): the virtual sensor's initial torque and command history.
+    pub initial_torque: [f64; 3],
+    /// `delay_capacity`: entries of the virtual sensor's delay buffer.
+    pub delay_capacity: usize,
+}
+
+impl Default for ControllerParams {
+    fn default() -> Self {
+        Self {
+            axes: [AxisParams::PAPER; 3],
+            inertia: [0.1025, 0.0859, 0.115],
+            actuator_time_constant: 0.1,
+            actuator_delay: 0.04,
+            mode: ControlMode::Proposed,
+            torque_source: TorqueSource::Measured,
+            discretization: Discretization::Implicit,
+            command_limit: 0.0,
+            initial_torque: [0.0; 3],
+            delay_capacity: DEFAULT_DELAY_CAPACITY,
+        }
+    }
+}
+
+const K1_NAMES: [&str; 3] = ["roll.k1", "pitch.k1", "yaw.k1"];
+const K2_NAMES: [&str; 3] = ["roll.k2", "pitch.k2", "yaw.k2"];
+const K3_NAMES: [&str; 3] = ["roll.k3", "pitch.k3", "yaw.k3"];
+const HOSMDO1_NAMES: [[&str; 4]; 3] = [
+    [
+        "roll.hosmdo1.beta0",
+        "roll.hosmdo1.beta1",
+        "roll.hosmdo1.beta2",
+        "roll.hosmdo1.beta3",
+    ],
+    [
+        "pitch.hosmdo1.beta0",
+        "pitch.hosmdo1.beta1",
+        "pitch.hosmdo1.beta2",
+        "pitch.hosmdo1.beta3",
+    ],
+    [
+        "yaw.hosmdo1.beta0",
+        "yaw.hosmdo1.beta1",
+        "yaw.hosmdo1.beta2",
+        "yaw.hosmdo1.beta3",
+    ],
+];
+const HOSMDO2_NAMES: [[&str; 3]; 3] = [
+    [
+        "roll.hosmdo2.beta0",
+        "roll.hosmdo2.beta1",
+        "roll.hosmdo2.beta2",
+    ],
+    [
+        "pitch.hosmdo2.beta0",
+        "pitch.hosmdo2.beta1",
+        "pitch.hosmdo2.beta2",
+    ],
+    [
+        "yaw.hosmdo2.beta0",
+        "yaw.hosmdo2.beta1",
+        "yaw.hosmdo2.beta2",
+    ],
+];
+const HOSMDO3_NAMES: [[&str; 3]; 3] = [
+    [
+        "roll.hosmdo3.beta0",
+        "roll.hosmdo3.beta1",
+        "roll.hosmdo3.beta2",
+    ],
+    [
+        "pitch.hosmdo3.beta0",
+        "pitch.hosmdo3.beta1",
+        "pitch.hosmdo3.beta2",
+    ],
+    [
+        "yaw.hosmdo3.beta0",
+        "yaw.hosmdo3.beta1",
+        "yaw.hosmdo3.beta2",
+    ],
+];
+const INERTIA_NAMES: [&str; 3] = ["J_x", "J_y", "J_z"];
+const ATTITUDE_NAMES: [&str; 3] = ["phi", "theta", "psi"];
+const RATE_NAMES: [&str; 3] = ["omega_x", "omega_y", "omega_z"];
+const TORQUE_NAMES: [&str; 3] = ["tau_x", "tau_y", "tau_z"];
+const REFERENCE_NAMES: [[&str; 4]; 3] = [
+    ["phi_ref", "phi_ref_d1", "phi_ref_d2", "phi_ref_d3"],
+    ["theta_ref", "theta_ref_d1", "theta_ref_d2", "theta_ref_d3"],
+    ["psi_ref", "psi_ref_d1", "psi_ref_d2", "psi_ref_d3"],
+];
+const COMMAND_NAMES: [&str; 3] = ["u_x", "u_y", "u_z"];
+const F1_NAMES: [&str; 3] = ["roll.f1_hat", "pitch.f1_hat", "yaw.f1_hat"];
+const F2_NAMES: [&str; 3] = ["roll.f2_hat", "pitch.f2_hat", "yaw.f2_hat"];
+const F3_NAMES: [&str; 3] = ["roll.f3_hat", "pitch.f3_hat", "yaw.f3_hat"];
+
+fn invalid(name: &'static str, requirement: &'static str) -> ControlError {
+    ControlError::InvalidParameter { name, requirement }
+}
+
+impl ControllerParams {
+    /// Checks every parameter; the error names the first bad one by its FMU variable name:
+    /// J, T_a > 0; t_d >= 0; u_max >= 0; tau_0 finite; delay_capacity >= 1; k1, k2 > 0;
+    /// k3 > -1/T_a; every beta > 0; all finite.
+    pub fn validate(&self) -> Result<(), ControlError> {
+        let positive = |v: f64| v.is_finite() && v > 0.0;
+        let non_negative = |v: f64| v.is_finite() && v >= 0.0;
+        for (&j, name) in self.inertia.iter().zip(INERTIA_NAMES) {
+            if !positive(j) {
+                return Err(invalid(name, "finite and > 0"));
+            }
+        }
+        let t_a = self.actuator_time_constant;
+        if !positive(t_a) {
+            return Err(invalid("T_a", "finite and > 0"));
+        }
+        if !non_negative(self.actuator_delay) {
+            return Err(invalid("t_d", "finite and >= 0"));
+        }
+        if !non_negative(self.command_limit) {
+            return Err(invalid("u_max", "finite and >= 0 (0: no saturation)"));
+        }
+        // The sensor checks tau_0 and delay_capacity with the same names.
+        VirtualTorqueSensor::new(
+            t_a,
+            self.actuator_delay,
+            self.initial_torque,
+            self.delay_capacity,
+        )?;
+        for (a, axis) in self.axes.iter().enumerate() {
+            if !positive(axis.feedback.k1) {
+                return Err(invalid(K1_NAMES[a], "finite and > 0"));
+            }
+            if !positive(axis.feedback.k2) {
+                return Err(invalid(K2_NAMES[a], "finite and > 0"));
+            }
+            let k3 = axis.feedback.k3;
+            if !(k3.is_finite() && k3 > -1.0 / t_a) {
+                return Err(invalid(K3_NAMES[a], "finite and > -1/T_a"));
+            }
+            if let Some(i) = axis.hosmdo1.first_invalid() {
+                return Err(invalid(HOSMDO1_NAMES[a][i], "finite and > 0"));
+            }
+            if let Some(i) = axis.hosmdo2.first_invalid() {
+                return Err(invalid(HOSMDO2_NAMES[a][i], "finite and > 0"));
+            }
+            if let Some(i) = axis.hosmdo3.first_invalid() {
+                return Err(invalid(HOSMDO3_NAMES[a][i], "finite and > 0"));
+            }
+        }
+        Ok(())
+    }
+
+    /// Length of the delay buffer the caller must pass: `delay_capacity` with the virtual
+    /// sensor, 0 (an empty slice will do) with measured torque.
+    pub fn delay_buffer_len(&self) -> usize {
+        match self.torque_source {
+            TorqueSource::VirtualSensor => self.delay_capacity,
+            TorqueSource::Measured => 0,
+        }
+    }
+
+    /// The smallest `delay_capacity` that cannot overflow with steps no shorter than
+    /// `smallest_step` (s): `floor(t_d / smallest_step) + 1`; `None` for a bad step.
+    pub fn required_delay_capacity(&self, smallest_step: f64) -> Option<usize> {
+        VirtualTorqueSensor::required_capacity(self.actuator_delay, smallest_step)
+    }
+}
+
+/// One sample of the controller's inputs (arrays are roll, pitch, yaw).
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Sample {
+    /// phi, theta, psi (rad).
+    pub attitude: [f64; 3],
+    /// omega_x, omega_y, omega_z (rad/s).
+    pub body_rates: [f64; 3],
+    /// tau_x, tau_y, tau_z measured (N m); ignored (not even checked) with the virtual sensor.
+    pub torque: [f64; 3],
+    /// Desired angles and their first three derivatives.
+    pub reference: [AxisReference; 3],
+}
+
+/// Per-channel outputs (FMU `<axis>.f1_hat` ...).
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct AxisOutputs {
+    /// f1 estimate (rad/s).
+    pub f1_hat: f64,
+    /// f1' estimate (rad/s^2).
+    pub f1_d1_hat: f64,
+    /// f1'' estimate (rad/s^3).
+    pub f1_d2_hat: f64,
+    /// f2 estimate (N m).
+    pub f2_hat: f64,
+    /// f2' estimate (N m/s).
+    pub f2_d1_hat: f64,
+    /// f3 estimate (N m); 0 with the reduced law.
+    pub f3_hat: f64,
+    /// e1 = x1d - x1 (rad).
+    pub e1: f64,
+    /// e2 = x2d - x2 (rad/s).
+    pub e2: f64,
+    /// e3 = x3d - x3 (N m); reduced law: u (before saturation) - x3.
+    pub e3: f64,
+}
+
+/// What the controller outputs for one sample.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct ControllerOutputs {
+    /// u_x, u_y, u_z (N m), after saturation.
+    pub u: [f64; 3],
+    /// x3 the law used (N m): the measured torque, or the virtual sensor's.
+    pub torque: [f64; 3],
+    /// Roll, pitch, yaw estimates and errors.
+    pub axes: [AxisOutputs; 3],
+}
+
+/// The committed per-channel state: observers and the sample they last absorbed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct AxisState {
+    /// HOSMDO1: eps = 1, y = x1, g = x2.
+    pub hosmdo1: HosmdoObserver<3>,
+    /// HOSMDO2: eps = J, y = x2, g = x3.
+    pub hosmdo2: HosmdoObserver<2>,
+    /// HOSMDO3: eps = T_a, y = x3, g = -x3 + u (not run by the reduced law).
+    pub hosmdo3: HosmdoObserver<2>,
+    /// x2 of the last sample (rad/s).
+    pub rate: f64,
+    /// x3 of the last sample (N m).
+    pub torque: f64,
+    /// u of the last sample (N m, saturated): held until the next sample.
+    pub command: f64,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+struct CommittedState {
+    /// Samples committed so far (0: none, the next one starts the observers).
+    samples: u64,
+    /// Time of the last committed sample (s).
+    time: f64,
+    /// Whether the explicit observers were advanced since the last commit.
+    advanced: bool,
+    axes: [AxisState; 3],
+    virtual_sensor: VirtualTorqueSensor,
+    outputs: ControllerOutputs,
+}
+
+/// A pure evaluation: outputs plus the state committing it would produce.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Evaluation {
+    /// `samples` of the state it was computed from (to refuse a stale commit).
+    base_samples: u64,
+    /// `time` bits of that state.
+    base_time_bits: u64,
+    next: CommittedState,
+}
+
+impl Evaluation {
+    /// The outputs for the evaluated sample.
+    pub fn outputs(&self) -> &ControllerOutputs {
+        &self.next.outputs
+    }
+
+    /// The sample time (s).
+    pub fn time(&self) -> f64 {
+        self.next.time
+    }
+}
+
+/// The HOSMDO attitude controller of the three channels. `Copy`, no buffers: the FMU
+/// snapshots it by value (and the caller's delay buffer alongside).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct AttitudeController {
+    params: ControllerParams,
+    state: CommittedState,
+}
+
+impl AttitudeController {
+    /// A controller with no sample yet; `params` are validated.
+    pub fn new(params: ControllerParams) -> Result<Self, ControlError> {
+        params.validate()?;
+        let placeholder = |a: &AxisParams, j: f64| -> Result<AxisState, ControlError> {
+            Ok(AxisState {
+                hosmdo1: HosmdoObserver::new(1.0, a.hosmdo1, 0.0)?,
+                hosmdo2: HosmdoObserver::new(j, a.hosmdo2, 0.0)?,
+                hosmdo3: HosmdoObserver::new(params.actuator_time_constant, a.hosmdo3, 0.0)?,
+                rate: 0.0,
+                torque: 0.0,
+                command: 0.0,
+            })
+        };
+        let axes = [
+            placeholder(&params.axes[0], params.inertia[0])?,
+            placeholder(&params.axes[1], params.inertia[1])?,
+            placeholder(&params.axes[2], params.inertia[2])?,
+        ];
+        Ok(Self {
+            params,
+            state: CommittedState {
+                samples: 0,
+                time: 0.0,
+                advanced: false,
+                axes,
+                virtual_sensor: VirtualTorqueSensor::new(
+                    params.actuator_time_constant,
+                    params.actuator_delay,
+                    params.initial_torque,
+                    params.delay_capacity,
+                )?,
+                outputs: ControllerOutputs::default(),
+            },
+        })
+    }
+
+    /// The parameters.
+    pub fn params(&self) -> &ControllerParams {
+        &self.params
+    }
+
+    /// Outputs of the last committed evaluation (all 0 before the first).
+    pub fn outputs(&self) -> &ControllerOutputs {
+        &self.state.outputs
+    }
+
+    /// Samples committed so far.
+    pub fn samples_committed(&self) -> u64 {
+        self.state.samples
+    }
+
+    /// Time (s) of the last committed sample, `None` before the first.
+    pub fn last_sample_time(&self) -> Option<f64> {
+        (self.state.samples > 0).then_some(self.state.time)
+    }
+
+    /// The committed state of one channel.
+    pub fn axis_state(&self, axis: Axis) -> &AxisState {
+        &self.state.axes[axis.index()]
+    }
+
+    /// The virtual torque sensor (unused with measured torque).
+    pub fn virtual_sensor(&self) -> &VirtualTorqueSensor {
+        &self.state.virtual_sensor
+    }
+
+    /// Pure: the outputs for `sample` taken at time `t` (s), and the state committing it
+    /// would produce; `self` is not changed, so this can be called any number of times.
+    ///
+    /// The first sample starts the observers (z0 = eps x, others 0, no lag terms) and the
+    /// virtual sensor (at rest at tau_0); later samples need `t` after the last committed
+    /// one (h = t - t_last). `delay_buffer` is only read, and only with the virtual sensor
+    /// (then its length must be `delay_capacity`; otherwise pass `&[]`).
+    pub fn evaluate(
+        &self,
+        sample: &Sample,
+        t: f64,
+        delay_buffer: &[CommandSample],
+    ) -> Result<Evaluation, ControlError> {
+        let params = &self.params;
+        check_sample(sample, params.torque_source)?;
+        if !t.is_finite() {
+            return Err(ControlError::SampleTimeNotIncreasing);
+        }
+        let first = self.state.samples == 0;
+        // Both times are finite, so h is never NaN.
+        let h = t - self.state.time;
+        if !first && h <= 0.0 {
+            return Err(ControlError::SampleTimeNotIncreasing);
+        }
+        let mut next = self.state;
+        let torque = match params.torque_source {
+            TorqueSource::Measured => sample.torque,
+            TorqueSource::VirtualSensor => {
+                next.virtual_sensor = self.state.virtual_sensor.advanced_to(t, delay_buffer)?;
+                next.virtual_sensor.torque()
+            }
+        };
+        let proposed = params.mode == ControlMode::Proposed;
+        let scheme = params.discretization;
+        for a in 0..3 {
+            let axis_params = &params.axes[a];
+            let previous = &self.state.axes[a];
+            let j = params.inertia[a];
+            let t_a = params.actuator_time_constant;
+            let x1 = sample.attitude[a];
+            let x2 = sample.body_rates[a];
+            let x3 = torque[a];
+            let (hosmdo1, hosmdo2, hosmdo3) = if first {
+                (
+                    HosmdoObserver::new(1.0, axis_params.hosmdo1, x1)?,
+                    HosmdoObserver::new(j, axis_params.hosmdo2, x2)?,
+                    HosmdoObserver::new(t_a, axis_params.hosmdo3, x3)?,
+                )
+            } else {
+                // Known inputs integrated by the trapezoid over the last interval; the
+                // command is zero-order held, so its integral is exact.
+                let hosmdo1 = previous
+                    .hosmdo1
+                    .absorb(scheme, x1, 0.5 * (previous.rate + x2), h)
+                    .map_err(|e| rename_overflow(e, F1_NAMES[a]))?;
+                let hosmdo2 = previous
+                    .hosmdo2
+                    .absorb(scheme, x2, 0.5 * (previous.torque + x3), h)
+                    .map_err(|e| rename_overflow(e, F2_NAMES[a]))?;
+                let hosmdo3 = if proposed {
+                    let mean = previous.command - 0.5 * (previous.torque + x3);
+                    previous
+                        .hosmdo3
+                        .absorb(scheme, x3, mean, h)
+                        .map_err(|e| rename_overflow(e, F3_NAMES[a]))?
+                } else {
+                    previous.hosmdo3
+                };
+                (hosmdo1, hosmdo2, hosmdo3)
+            };
+            let [f1, f1_d1, f1_d2] = hosmdo1.estimates();
+            let [f2, f2_d1] = hosmdo2.estimates();
+            let f3 = if proposed {
+                hosmdo3.estimates()[0]
+            } else {
+                0.0
+            };
+            let estimates = DisturbanceEstimates {
+                f1,
+                f1_d1,
+                f1_d2,
+                f2,
+                f2_d1,
+                f3,
+            };
+            let channel = ChannelState {
+                angle: x1,
+                rate: x2,
+                torque: x3,
+            };
+            let law = if proposed {
+                proposed_law(
+                    &axis_params.feedback,
+                    j,
+                    t_a,
+                    &sample.reference[a],
+                    &channel,
+                    &estimates,
+                )
+            } else {
+                reduced_law(
+                    &axis_params.feedback,
+                    j,
+                    &sample.reference[a],
+                    &channel,
+                    &estimates,
+                )
+            };
+            let u = saturate(law.command, params.command_limit);
+            let finite = [u, law.e1, law.e2, law.e3, f1, f1_d1, f1_d2, f2, f2_d1, f3]
+                .iter()
+                .all(|v| v.is_finite());
+            if !finite {
+                return Err(ControlError::NonFiniteResult {
+                    name: COMMAND_NAMES[a],
+                });
+            }
+            next.axes[a] = AxisState {
+                hosmdo1,
+                hosmdo2,
+                hosmdo3,
+                rate: x2,
+                torque: x3,
+                command: u,
+            };
+            next.outputs.u[a] = u;
+            next.outputs.torque[a] = x3;
+            next.outputs.axes[a] = AxisOutputs {
+                f1_hat: f1,
+                f1_d1_hat: f1_d1,
+                f1_d2_hat: f1_d2,
+                f2_hat: f2,
+                f2_d1_hat: f2_d1,
+                f3_hat: f3,
+                e1: law.e1,
+                e2: law.e2,
+                e3: law.e3,
+            };
+        }
+        next.samples = self.state.samples.saturating_add(1);
+        next.time = t;
+        next.advanced = false;
+        Ok(Evaluation {
+            base_samples: self.state.samples,
+            base_time_bits: self.state.time.to_bits(),
+            next,
+        })
+    }
+
+    /// Makes `evaluation` (from [`Self::evaluate`] on the current state) the committed state
+    /// and, with the virtual sensor, pushes its command into `delay_buffer` (length
+    /// `delay_capacity`; pass `&mut []` with measured torque). All or nothing: on error
+    /// (stale evaluation, [`ControlError::DelayLineFull`]) neither state nor buffer changes.
+    pub fn commit(
+        &mut self,
+        evaluation: &Evaluation,
+        delay_buffer: &mut [CommandSample],
+    ) -> Result<(), ControlError> {
+        if evaluation.base_samples != self.state.samples
+            || evaluation.base_time_bits != self.state.time.to_bits()
+        {
+            return Err(ControlError::StaleEvaluation);
+        }
+        let mut next = evaluation.next;
+        if self.params.torque_source == TorqueSource::VirtualSensor {
+            next.virtual_sensor.push(
+                delay_buffer,
+                CommandSample {
+                    time: next.time,
+                    command: next.outputs.u,
+                },
+            )?;
+        }
+        self.state = next;
+        Ok(())
+    }
+
+    /// After a commit, moves the explicit observers (`euler`, `taylor`) over the step of
+    /// `h` s (> 0) with the committed sample and known inputs held (g = x2, x3, -x3 + u at
+    /// t_k). Does nothing for `implicit`, before the first commit, or when already advanced
+    /// since the last commit (a held sample is not integrated twice).
+    pub fn advance(&mut self, h: f64) -> Result<(), ControlError> {
+        if !(h.is_finite() && h > 0.0) {
+            return Err(ControlError::InvalidStepSize);
+        }
+        let scheme = self.params.discretization;
+        if self.state.samples == 0 || !scheme.is_explicit() || self.state.advanced {
+            return Ok(());
+        }
+        let proposed = self.params.mode == ControlMode::Proposed;
+        let mut next = self.state;
+        for (a, (axis, previous)) in next.axes.iter_mut().zip(self.state.axes.iter()).enumerate() {
+            axis.hosmdo1 = previous
+                .hosmdo1
+                .advance(scheme, previous.rate, h)
+                .map_err(|e| rename_overflow(e, F1_NAMES[a]))?;
+            axis.hosmdo2 = previous
+                .hosmdo2
+                .advance(scheme, previous.torque, h)
+                .map_err(|e| rename_overflow(e, F2_NAMES[a]))?;
+            if proposed {
+                axis.hosmdo3 = previous
+                    .hosmdo3
+                    .advance(scheme, previous.command - previous.torque, h)
+                    .map_err(|e| rename_overflow(e, F3_NAMES[a]))?;
+            }
+        }
+        next.advanced = true;
+        self.state = next;
+        Ok(())
+    }
+
+    /// A plain fixed-rate loop step: evaluate, commit, advance over `h` s. All or nothing.
+    pub fn update(
+        &mut self,
+        sample: &Sample,
+        t: f64,
+        h: f64,
+        delay_buffer: &mut [CommandSample],
+    ) -> Result<ControllerOutputs, ControlError> {
+        if !(h.is_finite() && h > 0.0) {
+            return Err(ControlError::InvalidStepSize);
+        }
+        let evaluation = self.evaluate(sample, t, delay_buffer)?;
+        let before = *self;
+        self.commit(&evaluation, delay_buffer)?;
+        if let Err(error) = self.advance(h) {
+            // Undo the commit; the pushed delay-line entry is then simply not referenced.
+            *self = before;
+            return Err(error);
+        }
+        Ok(*evaluation.outputs())
+    }
+}
+
+fn saturate(u: f64, limit: f64) -> f64 {
+    if limit > 0.0 {
+        u.clamp(-limit, limit)
+    } else {
+        u
+    }
+}
+
+fn rename_overflow(error: ControlError, name: &'static str) -> ControlError {
+    match error {
+        ControlError::NonFiniteResult { .. } => ControlError::NonFiniteResult { name },
+        other => other,
+    }
+}
+
+fn check_sample(sample: &Sample, source: TorqueSource) -> Result<(), ControlError> {
+    let reject = |name| Err(ControlError::NonFiniteInput { name });
+    for a in 0..3 {
+        if !sample.attitude[a].is_finite() {
+            return reject(ATTITUDE_NAMES[a]);
+        }
+        if !sample.body_rates[a].is_finite() {
+            return reject(RATE_NAMES[a]);
+        }
+        if source == TorqueSource::Measured && !sample.torque[a].is_finite() {
+            return reject(TORQUE_NAMES[a]);
+        }
+        let r = &sample.reference[a];
+        for (value, name) in [r.angle, r.d1, r.d2, r.d3].iter().zip(REFERENCE_NAMES[a]) {
+            if !value.is_finite() {
+                return reject(name);
+            }
+        }
+    }
+    Ok(())
+}
