@@ -1,0 +1,519 @@
+//! The controller's variable table and its glue to the FMI layer: which inputs form a sample,
+//! when a sample is new, and what is committed when. The control law is `hosmdo-control`.
+//!
+//! Timing (equations.md, "When a sample is new"): an input set since the last `fmi2DoStep`
+//! makes a new sample. Outputs are then the evaluation of that sample against the committed
+//! state, recomputed on each read without changing it; `fmi2DoStep` commits it (and the
+//! explicit schemes advance over the step). With no new sample the outputs are those the last
+//! step committed, and the step advances time only.
+
+use fmi2_export::{
+    DefaultExperiment, Dependencies, EnumType, Fmi2Model, ModelInfo, ParamBounds, Point, Step,
+    StepError, TableBuilder, Time, Values, Vr,
+};
+use hosmdo_control::{
+    AttitudeController, AxisParams, AxisReference, CommandSample, ControlMode, ControllerParams,
+    Discretization, Evaluation, FeedbackGains, HosmdoGains, Sample, TorqueSource,
+};
+use serde::{Deserialize, Serialize};
+
+pub static MODE: EnumType = EnumType {
+    name: "ControlMode",
+    description: "Which control law computes u",
+    items: &[
+        (
+            "proposed",
+            "Eq. (30): designed with the actuator model, HOSMDO1-3",
+        ),
+        (
+            "reduced",
+            "Eq. (41): the same design with the actuator ignored, HOSMDO1-2",
+        ),
+    ],
+};
+
+pub static TORQUE_SOURCE: EnumType = EnumType {
+    name: "TorqueSource",
+    description: "Where the applied torque x3 comes from",
+    items: &[
+        ("measured", "the tau_x, tau_y, tau_z inputs"),
+        (
+            "virtual_sensor",
+            "the actuator model run on the controller's own commands (Remark 3)",
+        ),
+    ],
+};
+
+pub static DISCRETIZATION: EnumType = EnumType {
+    name: "Discretization",
+    description: "How the observers are discretized",
+    items: &[
+        (
+            "implicit",
+            "backward Euler with the set-valued sign solved exactly, lag-corrected outputs",
+        ),
+        (
+            "taylor",
+            "explicit Euler plus Taylor terms (Livne and Levant)",
+        ),
+        ("euler", "explicit Euler, as in the paper"),
+    ],
+};
+
+const AXES: [&str; 3] = ["roll", "pitch", "yaw"];
+const XYZ: [&str; 3] = ["x", "y", "z"];
+const ANGLES: [&str; 3] = ["phi", "theta", "psi"];
+
+/// Handles of the variables (arrays in roll, pitch, yaw order).
+pub struct Vars {
+    attitude: [Vr; 3],
+    rates: [Vr; 3],
+    torque: [Vr; 3],
+    /// `[axis][derivative order]`
+    reference: [[Vr; 4]; 3],
+    u: [Vr; 3],
+    /// `[axis]`: f1_hat, f1_d1_hat, f1_d2_hat, f2_hat, f2_d1_hat, f3_hat, e1, e2, e3
+    axis_outputs: [[Vr; 9]; 3],
+    mode: Vr,
+    torque_source: Vr,
+    discretization: Vr,
+    j: [Vr; 3],
+    t_a: Vr,
+    t_d: Vr,
+    tau_0: [Vr; 3],
+    delay_capacity: Vr,
+    /// `[axis]`: k1, k2, k3
+    k: [[Vr; 3]; 3],
+    hosmdo1: [[Vr; 4]; 3],
+    hosmdo2: [[Vr; 3]; 3],
+    hosmdo3: [[Vr; 3]; 3],
+    u_max: Vr,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct ControllerFmu {
+    controller: AttitudeController,
+    /// The virtual torque sensor's command history (empty with measured torque).
+    delay_buffer: Vec<CommandSample>,
+    /// The last evaluation of a new sample and the sample it was made for, so the commit in
+    /// `do_step` reuses it instead of computing it again.
+    pending: Option<(Sample, u64, Evaluation)>,
+}
+
+impl ControllerFmu {
+    fn sample(vars: &Vars, v: &Values) -> Sample {
+        let mut reference = [AxisReference::default(); 3];
+        for (r, vrs) in reference.iter_mut().zip(&vars.reference) {
+            *r = AxisReference {
+                angle: v.real(vrs[0]),
+                d1: v.real(vrs[1]),
+                d2: v.real(vrs[2]),
+                d3: v.real(vrs[3]),
+            };
+        }
+        Sample {
+            attitude: v.real3(&vars.attitude),
+            body_rates: v.real3(&vars.rates),
+            torque: v.real3(&vars.torque),
+            reference,
+        }
+    }
+
+    /// The evaluation of the current inputs at `time`, reusing the cached one when the sample
+    /// is bit-identical.
+    fn evaluation(&mut self, vars: &Vars, v: &Values, time: Time) -> Result<Evaluation, String> {
+        let sample = Self::sample(vars, v);
+        let t_bits = time.seconds().to_bits();
+        if let Some((s, t, e)) = &self.pending {
+            if *t == t_bits && same_bits(s, &sample) {
+                return Ok(*e);
+            }
+        }
+        let e = self
+            .controller
+            .evaluate(&sample, time.seconds(), &self.delay_buffer)
+            .map_err(|e| e.to_string())?;
+        self.pending = Some((sample, t_bits, e));
+        Ok(e)
+    }
+}
+
+/// Bitwise equality (NaN-safe, and -0.0 differs from 0.0), as determinism requires.
+fn same_bits(a: &Sample, b: &Sample) -> bool {
+    let flat = |s: &Sample| {
+        let mut x = [0u64; 21];
+        let mut i = 0;
+        for v in s.attitude.iter().chain(&s.body_rates).chain(&s.torque) {
+            x[i] = v.to_bits();
+            i += 1;
+        }
+        for r in &s.reference {
+            for v in [r.angle, r.d1, r.d2, r.d3] {
+                x[i] = v.to_bits();
+                i += 1;
+            }
+        }
+        x
+    };
+    flat(a) == flat(b)
+}
+
+fn write_outputs(vars: &Vars, v: &mut Values, out: &hosmdo_control::ControllerOutputs) {
+    v.set_real3(&vars.u, out.u);
+    for (vrs, a) in vars.axis_outputs.iter().zip(&out.axes) {
+        let vals = [
+            a.f1_hat,
+            a.f1_d1_hat,
+            a.f1_d2_hat,
+            a.f2_hat,
+            a.f2_d1_hat,
+            a.f3_hat,
+            a.e1,
+            a.e2,
+            a.e3,
+        ];
+        for (vr, x) in vrs.iter().zip(vals) {
+            v.set_real(*vr, x);
+        }
+    }
+}
+
+impl Fmi2Model for ControllerFmu {
+    type Vars = Vars;
+
+    fn info() -> ModelInfo {
+        ModelInfo {
+            model_name: "HosmdoAttitudeController",
+            model_identifier: "hosmdo_attitude_controller",
+            description: "Quadrotor attitude controller with high-order sliding-mode disturbance \
+                          observers and actuator dynamics (FOPTD), sampled at the communication \
+                          points",
+            version: env!("CARGO_PKG_VERSION"),
+            default_experiment: DefaultExperiment {
+                start_time: 0.0,
+                stop_time: 50.0,
+                step_size: 1e-3,
+            },
+        }
+    }
+
+    fn declare(t: &mut TableBuilder) -> Vars {
+        let attitude = std::array::from_fn(|i| {
+            t.real_input(
+                ANGLES[i],
+                "rad",
+                0.0,
+                &format!("measured Euler angle {}", ANGLES[i]),
+            )
+        });
+        let rates = std::array::from_fn(|i| {
+            t.real_input(
+                &format!("omega_{}", XYZ[i]),
+                "rad/s",
+                0.0,
+                &format!("measured body rate about {}", XYZ[i]),
+            )
+        });
+        let torque = std::array::from_fn(|i| {
+            t.real_input(
+                &format!("tau_{}", XYZ[i]),
+                "N.m",
+                0.0,
+                &format!(
+                    "measured actuator torque about {} (ignored with the virtual sensor)",
+                    XYZ[i]
+                ),
+            )
+        });
+        // Same names and order as AttitudeReference's outputs, so a master connects by name.
+        let mut reference = [[0; 4]; 3];
+        let units = ["rad", "rad/s", "rad/s2", "rad/s3"];
+        for (k, unit) in units.iter().enumerate() {
+            for (a, angle) in ANGLES.iter().enumerate() {
+                let name = if k == 0 {
+                    format!("{angle}_ref")
+                } else {
+                    format!("{angle}_ref_d{k}")
+                };
+                reference[a][k] = t.real_input(
+                    &name,
+                    unit,
+                    0.0,
+                    &format!("desired {angle}, derivative {k}"),
+                );
+            }
+        }
+        let u = std::array::from_fn(|i| {
+            t.real_output(
+                &format!("u_{}", XYZ[i]),
+                "N.m",
+                Dependencies::AllInputs,
+                &format!("torque command about {}", XYZ[i]),
+            )
+        });
+        let outputs = [
+            ("f1_hat", "rad/s", "estimate of f1 = Theta_dot - omega"),
+            ("f1_d1_hat", "rad/s2", "estimate of f1'"),
+            ("f1_d2_hat", "rad/s3", "estimate of f1''"),
+            (
+                "f2_hat",
+                "N.m",
+                "estimate of f2 = -omega x (J omega) + d_tau",
+            ),
+            ("f2_d1_hat", "N.m/s", "estimate of f2'"),
+            (
+                "f3_hat",
+                "N.m",
+                "estimate of f3 = u(t - t_d) - u(t) (0 with the reduced law)",
+            ),
+            ("e1", "rad", "tracking error e1 = x1d - x1"),
+            ("e2", "rad/s", "tracking error e2 = x2d - x2"),
+            ("e3", "N.m", "tracking error e3 = x3d - x3"),
+        ];
+        let axis_outputs = std::array::from_fn(|a| {
+            std::array::from_fn(|i| {
+                let (n, unit, d) = outputs[i];
+                t.real_output(
+                    &format!("{}.{n}", AXES[a]),
+                    unit,
+                    Dependencies::AllInputs,
+                    &format!("{}: {d}", AXES[a]),
+                )
+            })
+        });
+        let mode = t.enum_parameter("mode", &MODE, "control law");
+        let torque_source = t.enum_parameter("torque_source", &TORQUE_SOURCE, "source of x3");
+        let discretization =
+            t.enum_parameter("discretization", &DISCRETIZATION, "observer discretization");
+        let d = ControllerParams::default();
+        let j = std::array::from_fn(|i| {
+            t.real_parameter(
+                &format!("J_{}", XYZ[i]),
+                "kg.m2",
+                d.inertia[i],
+                ParamBounds::Positive,
+                &format!(
+                    "moment of inertia about {} the controller is designed on",
+                    XYZ[i]
+                ),
+            )
+        });
+        let t_a = t.real_parameter(
+            "T_a",
+            "s",
+            d.actuator_time_constant,
+            ParamBounds::Positive,
+            "actuator time constant the controller is designed on",
+        );
+        let t_d = t.real_parameter(
+            "t_d",
+            "s",
+            d.actuator_delay,
+            ParamBounds::NonNegative,
+            "actuator transport delay (used by the virtual sensor)",
+        );
+        let tau_0 = std::array::from_fn(|i| {
+            t.real_parameter(
+                &format!("tau_{}_0", XYZ[i]),
+                "N.m",
+                d.initial_torque[i],
+                ParamBounds::Any,
+                "virtual sensor: initial torque and command history before the start",
+            )
+        });
+        let delay_capacity = t.integer_parameter(
+            "delay_capacity",
+            d.delay_capacity as i32,
+            1,
+            10_000_000,
+            "virtual sensor: commands its delay line holds within the last t_d",
+        );
+        let p = AxisParams::PAPER;
+        let mut k = [[0; 3]; 3];
+        let mut hosmdo1 = [[0; 4]; 3];
+        let mut hosmdo2 = [[0; 3]; 3];
+        let mut hosmdo3 = [[0; 3]; 3];
+        for a in 0..3 {
+            let ax = AXES[a];
+            let fb = [p.feedback.k1, p.feedback.k2, p.feedback.k3];
+            for i in 0..3 {
+                let bounds = if i < 2 {
+                    ParamBounds::Positive
+                } else {
+                    // k3 > -1/T_a is checked at initialization, where T_a is known.
+                    ParamBounds::Any
+                };
+                k[a][i] = t.real_parameter(
+                    &format!("{ax}.k{}", i + 1),
+                    "1/s",
+                    fb[i],
+                    bounds,
+                    &format!("{ax}: feedback gain k{}", i + 1),
+                );
+            }
+            let b1 = [
+                p.hosmdo1.beta0,
+                p.hosmdo1.betas[0],
+                p.hosmdo1.betas[1],
+                p.hosmdo1.betas[2],
+            ];
+            for (i, b) in b1.iter().enumerate() {
+                hosmdo1[a][i] = t.real_parameter(
+                    &format!("{ax}.hosmdo1.beta{i}"),
+                    "",
+                    *b,
+                    ParamBounds::Positive,
+                    &format!("{ax}: HOSMDO1 (f1) gain beta{i}, magnitude"),
+                );
+            }
+            let b2 = [p.hosmdo2.beta0, p.hosmdo2.betas[0], p.hosmdo2.betas[1]];
+            for (i, b) in b2.iter().enumerate() {
+                hosmdo2[a][i] = t.real_parameter(
+                    &format!("{ax}.hosmdo2.beta{i}"),
+                    "",
+                    *b,
+                    ParamBounds::Positive,
+                    &format!("{ax}: HOSMDO2 (f2) gain beta{i}, magnitude"),
+                );
+            }
+            let b3 = [p.hosmdo3.beta0, p.hosmdo3.betas[0], p.hosmdo3.betas[1]];
+            for (i, b) in b3.iter().enumerate() {
+                hosmdo3[a][i] = t.real_parameter(
+                    &format!("{ax}.hosmdo3.beta{i}"),
+                    "",
+                    *b,
+                    ParamBounds::Positive,
+                    &format!("{ax}: HOSMDO3 (f3) gain beta{i}, magnitude"),
+                );
+            }
+        }
+        let u_max = t.real_parameter(
+            "u_max",
+            "N.m",
+            0.0,
+            ParamBounds::NonNegative,
+            "command saturation per axis; 0 means none",
+        );
+        Vars {
+            attitude,
+            rates,
+            torque,
+            reference,
+            u,
+            axis_outputs,
+            mode,
+            torque_source,
+            discretization,
+            j,
+            t_a,
+            t_d,
+            tau_0,
+            delay_capacity,
+            k,
+            hosmdo1,
+            hosmdo2,
+            hosmdo3,
+            u_max,
+        }
+    }
+
+    fn instantiate(vars: &Vars, v: &Values, _start: Time) -> Result<Self, String> {
+        let axis = |a: usize| {
+            let k = v.real3(&vars.k[a]);
+            let h1 = vars.hosmdo1[a].map(|vr| v.real(vr));
+            let h2 = vars.hosmdo2[a].map(|vr| v.real(vr));
+            let h3 = vars.hosmdo3[a].map(|vr| v.real(vr));
+            AxisParams {
+                feedback: FeedbackGains {
+                    k1: k[0],
+                    k2: k[1],
+                    k3: k[2],
+                },
+                hosmdo1: HosmdoGains::new(h1[0], [h1[1], h1[2], h1[3]]),
+                hosmdo2: HosmdoGains::new(h2[0], [h2[1], h2[2]]),
+                hosmdo3: HosmdoGains::new(h3[0], [h3[1], h3[2]]),
+            }
+        };
+        let params = ControllerParams {
+            axes: [axis(0), axis(1), axis(2)],
+            inertia: v.real3(&vars.j),
+            actuator_time_constant: v.real(vars.t_a),
+            actuator_delay: v.real(vars.t_d),
+            mode: match v.integer(vars.mode) {
+                2 => ControlMode::Reduced,
+                _ => ControlMode::Proposed,
+            },
+            torque_source: match v.integer(vars.torque_source) {
+                2 => TorqueSource::VirtualSensor,
+                _ => TorqueSource::Measured,
+            },
+            discretization: match v.integer(vars.discretization) {
+                2 => Discretization::Taylor,
+                3 => Discretization::Euler,
+                _ => Discretization::Implicit,
+            },
+            command_limit: v.real(vars.u_max),
+            initial_torque: v.real3(&vars.tau_0),
+            delay_capacity: v.integer(vars.delay_capacity).max(1) as usize,
+        };
+        let controller = AttitudeController::new(params).map_err(|e| e.to_string())?;
+        let delay_buffer = vec![CommandSample::ZERO; params.delay_buffer_len()];
+        Ok(ControllerFmu {
+            controller,
+            delay_buffer,
+            pending: None,
+        })
+    }
+
+    fn calculate_outputs(
+        &mut self,
+        vars: &Vars,
+        v: &mut Values,
+        point: Point,
+    ) -> Result<(), String> {
+        if point.inputs_set {
+            let e = self.evaluation(vars, v, point.time)?;
+            write_outputs(vars, v, e.outputs());
+        } else {
+            write_outputs(vars, v, self.controller.outputs());
+        }
+        Ok(())
+    }
+
+    fn do_step(
+        &mut self,
+        vars: &Vars,
+        v: &mut Values,
+        step: Step,
+        inputs_set: bool,
+    ) -> Result<(), StepError> {
+        if !inputs_set {
+            // No new sample: the held sample is never absorbed twice; time advances only.
+            return Ok(());
+        }
+        let e = self
+            .evaluation(vars, v, step.start)
+            .map_err(StepError::Error)?;
+        let before = self.controller;
+        self.controller
+            .commit(&e, &mut self.delay_buffer)
+            .map_err(|e| StepError::Error(e.to_string()))?;
+        if let Err(err) = self.controller.advance(step.h()) {
+            self.controller = before;
+            return Err(StepError::Error(err.to_string()));
+        }
+        self.pending = None;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn model_description_is_current() {
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+        fmi2_export::check_committed_model_description::<ControllerFmu>(&root).unwrap();
+    }
+}
