@@ -26,6 +26,9 @@ pub mod state;
 pub mod time;
 pub mod variables;
 
+#[cfg(test)]
+mod tests;
+
 pub use model::{DefaultExperiment, Fmi2Model, ModelInfo, Point, StepError, Values};
 pub use time::{Step, Time, TICKS_PER_SECOND};
 pub use variables::{Dependencies, EnumType, ParamBounds, TableBuilder, VariableTable, Vr};
