@@ -8,9 +8,10 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use fmi_sys::fmi2::*;
 
-use crate::instance::{allowed, Failure, Instance, InstanceState, INSTANCE_MAGIC};
+use crate::instance::{allowed, model_magic, Failure, Instance, InstanceState, INSTANCE_MAGIC};
 use crate::logging::{
     log_without_instance, Logger, Status, CAT_CALLS, CAT_DISCARD, CAT_ERROR, CAT_EVENTS,
+    CAT_WARNING,
 };
 use crate::model::Fmi2Model;
 use crate::resource::parse_resource_location;
@@ -38,7 +39,8 @@ fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
     }
 }
 
-/// Resolves `c` to a live instance, or `None` for NULL or a pointer that is not one of ours.
+/// Resolves `c` to a live instance, or `None` for NULL or a pointer that is not one of ours
+/// (the magic is per model: another FMU's instance is not one of ours).
 unsafe fn instance<'a, M: Fmi2Model>(c: fmi2Component) -> Option<&'a mut Instance<M>> {
     if c.is_null() {
         return None;
@@ -46,7 +48,7 @@ unsafe fn instance<'a, M: Fmi2Model>(c: fmi2Component) -> Option<&'a mut Instanc
     let inst = c as *mut Instance<M>;
     // SAFETY: non-null; the magic is the first field of a repr(C) struct, so reading it is
     // the least we can touch to tell a live instance from a freed one.
-    if (*inst).magic != INSTANCE_MAGIC {
+    if (*inst).magic != model_magic::<M>(INSTANCE_MAGIC) {
         return None;
     }
     Some(&mut *inst)
@@ -187,9 +189,10 @@ pub unsafe fn instantiate<M: Fmi2Model>(
                 &format!("instantiated; resources at {path:?}"),
             ),
             // Resources are optional for these models: an odd URI is reported, not fatal.
+            // A warning goes to logStatusWarning, which is reported even with logging off.
             Err(e) => inst.logger.log(
                 Status::Warning,
-                CAT_EVENTS,
+                CAT_WARNING,
                 &format!("fmi2Instantiate: fmuResourceLocation ignored: {e}"),
             ),
         }
@@ -590,7 +593,7 @@ pub unsafe fn get_fmu_state<M: Fmi2Model>(c: fmi2Component, s: *mut fmi2FMUstate
         }
         if (*s).is_null() {
             let snap = Box::new(Snapshot {
-                magic: SNAPSHOT_MAGIC,
+                magic: model_magic::<M>(SNAPSHOT_MAGIC),
                 state: inst.snapshot().clone(),
             });
             *s = Box::into_raw(snap) as fmi2FMUstate;
@@ -609,7 +612,7 @@ unsafe fn snapshot<'a, M: Fmi2Model>(s: fmi2FMUstate) -> Option<&'a mut Snapshot
         return None;
     }
     let p = s as *mut Snapshot<M>;
-    ((*p).magic == SNAPSHOT_MAGIC).then(|| &mut *p)
+    ((*p).magic == model_magic::<M>(SNAPSHOT_MAGIC)).then(|| &mut *p)
 }
 
 /// # Safety
@@ -724,7 +727,7 @@ pub unsafe fn deserialize_fmu_state<M: Fmi2Model>(
             )));
         }
         *s = Box::into_raw(Box::new(Snapshot {
-            magic: SNAPSHOT_MAGIC,
+            magic: model_magic::<M>(SNAPSHOT_MAGIC),
             state: st,
         })) as fmi2FMUstate;
         Ok(Status::Ok)

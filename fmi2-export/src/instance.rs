@@ -102,6 +102,19 @@ pub struct InstanceState<M: Fmi2Model> {
 /// Identifies a live instance behind an `fmi2Component` (and not a freed or foreign pointer).
 pub const INSTANCE_MAGIC: u64 = 0x464d_4932_494e_5354; // "FMI2INST"
 
+/// `base` mixed with the model identifier. Every FMU built on this layer shares the layer's
+/// code, so a tag common to all of them would let an object of another such FMU loaded in the
+/// same process (a master of the coupled system loads three) pass the check and be read with
+/// the wrong layout. Never 0, the value a freed object is marked with.
+pub fn model_magic<M: Fmi2Model>(base: u64) -> u64 {
+    let mut h = base;
+    for b in M::info().model_identifier.bytes() {
+        h ^= u64::from(b);
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    h | 1
+}
+
 #[repr(C)]
 pub struct Instance<M: Fmi2Model> {
     /// First field, so a pointer can be checked before anything else is read.
@@ -128,7 +141,7 @@ impl<M: Fmi2Model> Instance<M> {
         let (table, vars, guid) = Self::interface();
         let values = Values::new(table.start_values());
         Instance {
-            magic: INSTANCE_MAGIC,
+            magic: model_magic::<M>(INSTANCE_MAGIC),
             logger,
             table,
             vars,

@@ -1,0 +1,64 @@
+"""Shared fixtures: every generic test runs once per packaged FMU in target/fmu.
+
+The FMUs are globbed at collection time, so a new FMU (the plant, the controller) is tested
+as soon as `cargo xtask dist` writes it, with no change here. Building them is not this
+suite's job: with no FMU at all, the tests fail and say what to run (a silent skip would
+let CI pass with nothing tested).
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import pytest
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+
+from fmi2_ctypes import Model  # noqa: E402
+from fmi2_runner import FmuUnderTest  # noqa: E402
+
+ROOT = HERE.parent.parent
+FMU_DIR = ROOT / "target" / "fmu"
+FMU_PATHS = sorted(FMU_DIR.glob("*.fmu"))
+NO_FMU = f"no FMU found in {FMU_DIR}: run `cargo xtask dist` in {ROOT} first"
+
+
+def pytest_generate_tests(metafunc):
+    # Parametrize `fmu_path` (and so the `fmu` fixture built on it) over every FMU found.
+    if "fmu_path" in metafunc.fixturenames:
+        if FMU_PATHS:
+            metafunc.parametrize("fmu_path", FMU_PATHS, ids=[p.stem for p in FMU_PATHS], scope="session")
+        else:
+            metafunc.parametrize("fmu_path", [None], ids=["no-FMU-found"], scope="session")
+
+
+@pytest.fixture(scope="session")
+def fmu(fmu_path, tmp_path_factory) -> FmuUnderTest:
+    """The FMU extracted once per session into a directory whose name has a space (so the
+    resource URI that FMPy-style masters pass carries a %20 escape)."""
+    if fmu_path is None:
+        pytest.fail(NO_FMU, pytrace=False)
+    return extract(fmu_path, tmp_path_factory)
+
+
+def extract(fmu_path: Path, tmp_path_factory) -> FmuUnderTest:
+    import fmpy
+
+    base = tmp_path_factory.mktemp(f"{fmu_path.stem} unzipped")
+    d = base / "fmu dir"
+    fmpy.extract(str(fmu_path), str(d))
+    (d / "resources").mkdir(exist_ok=True)  # a URI to an existing folder, as masters pass
+    tmp = base / "scratch"
+    tmp.mkdir()
+    return FmuUnderTest(path=fmu_path, dir=d, tmp=tmp, model=Model.read(d))
+
+
+@pytest.fixture(scope="session")
+def reference_fmu(tmp_path_factory) -> FmuUnderTest:
+    """AttitudeReference, for its model-specific tests."""
+    p = FMU_DIR / "AttitudeReference.fmu"
+    if not p.exists():
+        pytest.fail(f"{p} not found: run `cargo xtask dist` in {ROOT} first", pytrace=False)
+    return extract(p, tmp_path_factory)
