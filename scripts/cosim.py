@@ -149,13 +149,20 @@ class Result:
         return np.rad2deg(self.ref[:, 0:3] - self.measured[:, 0:3])
 
     def rms_deg(self, t0: float = 40.0, t1: float = 50.0) -> np.ndarray:
+        """RMS per channel over [t0, t1]; NaN when the run stopped before the window."""
         sel = (self.time >= t0 - 1e-9) & (self.time <= t1 + 1e-9)
         e = self.error_deg()[sel]
+        if len(e) == 0:
+            return np.full(3, np.nan)
         return np.sqrt(np.mean(e**2, axis=0))
 
     def peak_deg(self, t0: float = 0.0, t1: float = 1e9) -> np.ndarray:
+        """Peak |error| per channel over [t0, t1]; NaN when the run stopped before the window."""
         sel = (self.time >= t0 - 1e-9) & (self.time <= t1 + 1e-9)
-        return np.max(np.abs(self.error_deg()[sel]), axis=0)
+        e = self.error_deg()[sel]
+        if len(e) == 0:
+            return np.full(3, np.nan)
+        return np.max(np.abs(e), axis=0)
 
     def signal(self, name: str) -> np.ndarray:
         for names, data in ((REF_SIGNALS, self.ref), (MEASURED, self.measured), (TRUTH, self.truth),
@@ -209,6 +216,7 @@ def run_closed_loop(
                (("ref", REF_SIGNALS), ("meas", MEASURED), ("truth", TRUTH), ("est", ESTIMATES), ("u", COMMANDS))}
         times = np.arange(rows) * step
         diverged = None
+        stop_reason = None
         started = wallclock.perf_counter()
         last_report = started
         u = np.zeros(3)
@@ -232,6 +240,8 @@ def run_closed_loop(
             err = np.rad2deg(np.abs(r[0:3] - m[0:3]))
             if not np.all(np.isfinite(m)) or np.any(err > divergence_deg):
                 diverged = t
+                stop_reason = (f"non-finite plant output at t = {t:g} s" if not np.all(np.isfinite(m))
+                               else f"|e| > {divergence_deg:g} deg at t = {t:g} s")
                 break
             if k == rows - 1:
                 break
@@ -240,7 +250,7 @@ def run_closed_loop(
                     c.step(t, step)
             except Exception as exc:  # the plant refuses a step at gimbal lock
                 diverged = t
-                out.setdefault("error", str(exc))
+                stop_reason = f"an FMU refused the step at t = {t:g} s: {exc}"
                 break
             if order == "set-step-get":
                 u = read_u()
@@ -260,7 +270,7 @@ def run_closed_loop(
             wall_time=wall,
             diverged_at=diverged,
             meta={"step": step, "order": order, "noise": noise, "controller": dict(controller or {}),
-                  "plant": plant_params},
+                  "plant": plant_params, "stop_reason": stop_reason},
         )
     finally:
         for c in comps:
