@@ -1,0 +1,212 @@
+//! Cost of one communication step of QuadrotorAttitudePlant at h = 1 ms.
+//!
+//! `fmi2/set_u+do_step+get_9` goes through the real FMI entry code: the generic functions of
+//! `fmi2_export::ffi` that the exported `fmi2*` symbols call (pointer checks, panic
+//! containment, the state machine, lazy output calculation), with a non-NULL logger and
+//! logging off. Per iteration: `fmi2SetReal` of u_x, u_y, u_z, `fmi2DoStep(t, 1 ms)`,
+//! `fmi2GetReal` of the 9 measured outputs (phi .. tau_z), as a master that connects the plant
+//! to the controller does.
+//!
+//! `physics/step` is the plain `QuadrotorPlant::step` with the same inputs and
+//! `physics/step+truth` adds the lumped-disturbance outputs that `fmi2GetReal` recomputes
+//! after every step (all outputs are refreshed together), so the FMI layer's own overhead is
+//! the difference between the first and the last.
+//!
+//! Run: `CARGO_TARGET_DIR=/tmp/target-bench cargo bench -p fmu-plant`.
+
+use std::ffi::CString;
+use std::hint::black_box;
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use fmi2_export::ffi;
+use fmi2_export::instance::Instance;
+use fmi2_export::sys::{
+    fmi2CallbackFunctions, fmi2Component, fmi2Status_fmi2OK, fmi2Type_fmi2CoSimulation,
+    fmi2ValueReference,
+};
+use fmu_plant::fmu::PlantFmu;
+use fmu_plant::physics::{PlantParams, QuadrotorPlant, TICKS_PER_SECOND};
+
+const H: f64 = 1e-3;
+const H_TICKS: i64 = TICKS_PER_SECOND / 1000;
+/// Feed-forward commands cycled through: one period of a sinusoid per axis over 1 s.
+const N_CMD: usize = 1000;
+/// A weak PD law on the measured outputs is added to the feed-forward, as a controller in the
+/// loop would: open loop, the delayed, lagged sinusoid leaves a DC rate that makes the angles
+/// drift without bound over the millions of steps criterion runs (towards gimbal lock).
+const KP: f64 = 0.05;
+const KD: f64 = 0.1;
+
+/// u = feed-forward - KP * angle - KD * rate, from `y` = [phi, theta, psi, omega_x, ...].
+#[inline]
+fn law(ff: &[f64; 3], y: &[f64]) -> [f64; 3] {
+    std::array::from_fn(|i| ff[i] - KP * y[i] - KD * y[3 + i])
+}
+
+fn commands() -> Vec<[f64; 3]> {
+    (0..N_CMD)
+        .map(|k| {
+            let s = 2.0 * std::f64::consts::PI * k as f64 / N_CMD as f64;
+            [
+                0.02 * s.cos(),
+                0.015 * (s + 0.3).cos(),
+                0.01 * (2.0 * s).cos(),
+            ]
+        })
+        .collect()
+}
+
+/// One plant instance created through `fmi2_export::ffi`, initialized at t = 0.
+struct FmiPlant {
+    c: fmi2Component,
+    u_vr: [fmi2ValueReference; 3],
+    y_vr: [fmi2ValueReference; 9],
+    steps: u64,
+    // Kept alive for the instance's lifetime (the logger holds copies of nothing else).
+    _callbacks: Box<fmi2CallbackFunctions>,
+}
+
+impl FmiPlant {
+    fn new() -> Self {
+        let (table, _vars, guid) = Instance::<PlantFmu>::interface();
+        let vr = |n: &str| table.vr_of(n).unwrap_or_else(|| panic!("no variable {n}"));
+        let u_vr = ["u_x", "u_y", "u_z"].map(vr);
+        let y_vr = [
+            "phi", "theta", "psi", "omega_x", "omega_y", "omega_z", "tau_x", "tau_y", "tau_z",
+        ]
+        .map(vr);
+        let callbacks = Box::new(fmi2CallbackFunctions {
+            // fmi-sys's C shim: formats the varargs and forwards to the `log` crate. Logging is
+            // off, so the plant never calls it in the loop.
+            logger: Some(fmi2_export::sys::logger::callback_logger_handler),
+            allocateMemory: None,
+            freeMemory: None,
+            stepFinished: None,
+            componentEnvironment: std::ptr::null_mut(),
+        });
+        let name = CString::new("plant").unwrap();
+        let guid = CString::new(guid).unwrap();
+        let resources = CString::new(format!("file://{}", std::env::temp_dir().display())).unwrap();
+        // SAFETY: every pointer is valid for the call; the callbacks outlive the instance.
+        unsafe {
+            let c = ffi::instantiate::<PlantFmu>(
+                name.as_ptr(),
+                fmi2Type_fmi2CoSimulation,
+                guid.as_ptr(),
+                resources.as_ptr(),
+                &*callbacks,
+                0,
+                0,
+            );
+            assert!(!c.is_null(), "fmi2Instantiate failed");
+            assert_eq!(
+                ffi::setup_experiment::<PlantFmu>(c, 0, 0.0, 0.0, 0, 0.0),
+                fmi2Status_fmi2OK
+            );
+            assert_eq!(
+                ffi::enter_initialization_mode::<PlantFmu>(c),
+                fmi2Status_fmi2OK
+            );
+            assert_eq!(
+                ffi::exit_initialization_mode::<PlantFmu>(c),
+                fmi2Status_fmi2OK
+            );
+            FmiPlant {
+                c,
+                u_vr,
+                y_vr,
+                steps: 0,
+                _callbacks: callbacks,
+            }
+        }
+    }
+
+    /// set u, step 1 ms, get the 9 measured outputs.
+    #[inline]
+    fn step(&mut self, u: &[f64; 3], y: &mut [f64; 9]) {
+        // The communication point as a master computes it from a step counter (a float sum
+        // t += h would drift past the FMU's 1e-9 relative tolerance over ~1e7 steps).
+        let t = self.steps as f64 * H;
+        // SAFETY: a live instance; the arrays hold nvr elements.
+        unsafe {
+            let s1 = ffi::set_real::<PlantFmu>(self.c, self.u_vr.as_ptr(), 3, u.as_ptr());
+            let s2 = ffi::do_step::<PlantFmu>(self.c, t, H, 1);
+            let s3 = ffi::get_real::<PlantFmu>(self.c, self.y_vr.as_ptr(), 9, y.as_mut_ptr());
+            assert!(
+                s1 == fmi2Status_fmi2OK && s2 == fmi2Status_fmi2OK && s3 == fmi2Status_fmi2OK,
+                "FMI call failed at t = {t}: {s1} {s2} {s3}"
+            );
+        }
+        self.steps += 1;
+    }
+}
+
+impl Drop for FmiPlant {
+    fn drop(&mut self) {
+        // SAFETY: the instance came from ffi::instantiate and is freed once.
+        unsafe {
+            ffi::terminate::<PlantFmu>(self.c);
+            ffi::free_instance::<PlantFmu>(self.c);
+        }
+    }
+}
+
+fn bench(c: &mut Criterion) {
+    let cmds = commands();
+    let d_tau = [0.0; 3];
+    let mut g = c.benchmark_group("plant_1ms");
+
+    {
+        let mut plant = FmiPlant::new();
+        let mut y = [0.0; 9];
+        let mut k = 0usize;
+        g.bench_function("fmi2/set_u+do_step+get_9", |b| {
+            b.iter(|| {
+                let u = law(&cmds[k % N_CMD], &y);
+                plant.step(black_box(&u), &mut y);
+                k += 1;
+                black_box(&y);
+            })
+        });
+        println!("fmi2: {k} steps, final outputs {y:?}");
+        assert!(y.iter().all(|v| v.is_finite() && v.abs() < 1.0), "{y:?}");
+    }
+
+    {
+        let mut plant = QuadrotorPlant::new(PlantParams::default(), 0).unwrap();
+        let mut k = 0i64;
+        g.bench_function("physics/step", |b| {
+            b.iter(|| {
+                let u = law(&cmds[k as usize % N_CMD], plant.state());
+                plant
+                    .step(k * H_TICKS, H_TICKS, black_box(u), black_box(d_tau))
+                    .unwrap();
+                k += 1;
+                black_box(plant.state());
+            })
+        });
+        println!("physics: {k} steps, final state {:?}", plant.state());
+        assert!(plant.state().iter().all(|v| v.is_finite() && v.abs() < 1.0));
+    }
+
+    {
+        let mut plant = QuadrotorPlant::new(PlantParams::default(), 0).unwrap();
+        let mut k = 0i64;
+        g.bench_function("physics/step+truth", |b| {
+            b.iter(|| {
+                let u = law(&cmds[k as usize % N_CMD], plant.state());
+                plant
+                    .step(k * H_TICKS, H_TICKS, black_box(u), black_box(d_tau))
+                    .unwrap();
+                k += 1;
+                black_box(plant.state());
+                black_box(plant.truth(u, d_tau));
+            })
+        });
+        assert!(plant.state().iter().all(|v| v.is_finite() && v.abs() < 1.0));
+    }
+    g.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
