@@ -1,5 +1,6 @@
 //! `cargo xtask dist`: builds every FMU crate of the workspace in release mode and writes
-//! `target/fmu/<ModelName>.fmu` for each.
+//! `target/fmu/<ModelName>.fmu` for each, then the system file `target/fmu/QuadrotorAttitudeLoop.ssp`
+//! (ssp.rs).
 //!
 //! An FMU crate is any workspace package with `[package.metadata.fmu] model-name = "..."`;
 //! its model description is `modelDescription/<ModelName>.xml` (generated from the crate's
@@ -8,6 +9,7 @@
 
 mod docs;
 mod md;
+mod ssp;
 
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
@@ -121,6 +123,9 @@ fn dist() -> Result<(), String> {
         let fmu = package(&meta, c, &out_dir)?;
         println!("wrote {}", fmu.display());
     }
+    let packaged: Vec<&str> = crates.iter().map(|c| c.model_name.as_str()).collect();
+    let ssp = ssp::write(&meta.workspace_root, &out_dir, &packaged)?;
+    println!("wrote {}", ssp.display());
     Ok(())
 }
 
