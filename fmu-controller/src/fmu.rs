@@ -471,7 +471,9 @@ impl Fmi2Model for ControllerFmu {
         v: &mut Values,
         point: Point,
     ) -> Result<(), String> {
-        if point.inputs_set {
+        // Before the first committed sample (initialization mode included) the current
+        // inputs are always the sample: there is nothing else the outputs could describe.
+        if point.inputs_set || self.controller.samples_committed() == 0 {
             let e = self.evaluation(vars, v, point.time)?;
             write_outputs(vars, v, e.outputs());
         } else {
