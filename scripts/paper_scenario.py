@@ -81,7 +81,7 @@ def observer_table(r: cosim.Result) -> None:
             rt = np.sqrt(np.mean(t**2))
             rel.append(np.sqrt(np.mean((e - t) ** 2)) / rt if rt > 0 else np.nan)
         note = "  (not tracked with the paper's gains, even in continuous time)" if label == "f3" else ""
-        print(f"  {label:5s} " + "  ".join(f"{100 * q:9.3f} %" for q in rel) + note)
+        print(f"  {label:5s} " + "  ".join(f"{100 * q:10.2e} %" for q in rel) + note)
 
 
 def figures(results: dict, out: pathlib.Path) -> list[pathlib.Path]:
