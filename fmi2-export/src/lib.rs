@@ -17,6 +17,7 @@
 //! No global mutable state: every instance owns everything it uses.
 
 pub mod ffi;
+pub mod in_process;
 pub mod instance;
 pub mod logging;
 pub mod model;

@@ -16,18 +16,14 @@
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::backtrace::Backtrace;
 use std::cell::Cell;
-use std::ffi::CString;
 use std::hint::black_box;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering::Relaxed};
 use std::sync::Mutex;
 
 use criterion::Criterion;
-use fmi2_export::instance::Instance;
-use fmi2_export::sys::{
-    fmi2CallbackFunctions, fmi2Component, fmi2Status_fmi2OK, fmi2Type_fmi2CoSimulation,
-    fmi2ValueReference,
-};
-use fmi2_export::{ffi, TICKS_PER_SECOND};
+use fmi2_export::in_process::{check, InProcess};
+use fmi2_export::sys::fmi2ValueReference;
+use fmi2_export::TICKS_PER_SECOND;
 use fmu_controller::fmu::ControllerFmu;
 use hosmdo_control::{AttitudeController, AxisReference, ControllerParams, Discretization, Sample};
 
@@ -183,30 +179,21 @@ const SCHEMES: [(&str, i32, Discretization); 3] = [
 // ---------------------------------------------------------------------------------------------
 // The FMI path
 
-/// The FMU driven through `fmi2_export::ffi` as a co-simulation master would.
+/// The FMU driven through the real FMI entry code as a co-simulation master would.
 struct FmiController {
-    c: fmi2Component,
+    fmu: InProcess<ControllerFmu>,
     inputs: [fmi2ValueReference; N_INPUTS],
     u: [fmi2ValueReference; 3],
     step: u64,
     /// Allocations (count, bytes) of fmi2Instantiate .. fmi2ExitInitializationMode.
     setup_allocations: (u64, u64),
-    // The importer owns these for the instance's lifetime.
-    _callbacks: Box<fmi2CallbackFunctions>,
-}
-
-fn check(status: u32, what: &str) {
-    assert_eq!(status, fmi2Status_fmi2OK, "{what} returned status {status}");
 }
 
 impl FmiController {
     fn new(discretization: i32) -> Self {
-        let (table, _, guid) = Instance::<ControllerFmu>::interface();
-        let vr = |name: &str| {
-            table
-                .vr_of(name)
-                .unwrap_or_else(|| panic!("no variable {name}"))
-        };
+        let before = allocations();
+        let fmu = InProcess::<ControllerFmu>::new(&[], &[("discretization", discretization)]);
+        let after = allocations();
         let mut names: Vec<String> = Vec::with_capacity(N_INPUTS);
         names.extend(["phi", "theta", "psi"].map(String::from));
         names.extend(["omega_x", "omega_y", "omega_z"].map(String::from));
@@ -217,61 +204,14 @@ impl FmiController {
                 names.push(format!("{angle}_ref_d{k}"));
             }
         }
-        let inputs: [fmi2ValueReference; N_INPUTS] = std::array::from_fn(|i| vr(&names[i]));
-        let u = ["u_x", "u_y", "u_z"].map(vr);
-        let discretization_vr = vr("discretization");
-
-        let callbacks = Box::new(fmi2CallbackFunctions {
-            // fmi-sys's C variadic shim: formats the message and hands it to the `log` crate
-            // (no logger installed, so it goes nowhere). Logging is off and nothing fails, so
-            // it is never called per step (a call would allocate and fail the check below).
-            logger: Some(fmi2_export::sys::logger::callback_logger_handler),
-            allocateMemory: None,
-            freeMemory: None,
-            stepFinished: None,
-            componentEnvironment: std::ptr::null_mut(),
-        });
-        let name = CString::new("controller").unwrap();
-        let guid = CString::new(guid).unwrap();
-        let resources = CString::new("file:///tmp/hosmdo_attitude_controller/resources").unwrap();
-        let before = allocations();
-        // SAFETY: every pointer is valid for the call; the callbacks outlive the instance.
-        unsafe {
-            let c = ffi::instantiate::<ControllerFmu>(
-                name.as_ptr(),
-                fmi2Type_fmi2CoSimulation,
-                guid.as_ptr(),
-                resources.as_ptr(),
-                &*callbacks,
-                0,
-                0,
-            );
-            assert!(!c.is_null(), "fmi2Instantiate failed");
-            check(
-                ffi::setup_experiment::<ControllerFmu>(c, 0, 0.0, 0.0, 0, 0.0),
-                "fmi2SetupExperiment",
-            );
-            check(
-                ffi::set_integer::<ControllerFmu>(c, &discretization_vr, 1, &discretization),
-                "fmi2SetInteger(discretization)",
-            );
-            check(
-                ffi::enter_initialization_mode::<ControllerFmu>(c),
-                "fmi2EnterInitializationMode",
-            );
-            check(
-                ffi::exit_initialization_mode::<ControllerFmu>(c),
-                "fmi2ExitInitializationMode",
-            );
-            let after = allocations();
-            Self {
-                c,
-                inputs,
-                u,
-                step: 0,
-                setup_allocations: (after.0 - before.0, after.1 - before.1),
-                _callbacks: callbacks,
-            }
+        let inputs: [fmi2ValueReference; N_INPUTS] = std::array::from_fn(|i| fmu.vr(&names[i]));
+        let u = fmu.vrs(["u_x", "u_y", "u_z"]);
+        Self {
+            fmu,
+            inputs,
+            u,
+            step: 0,
+            setup_allocations: (after.0 - before.0, after.1 - before.1),
         }
     }
 
@@ -280,30 +220,11 @@ impl FmiController {
     fn step(&mut self, x: &[f64; N_INPUTS]) -> [f64; 3] {
         let mut u = [0.0; 3];
         let t = time_of(self.step);
-        // SAFETY: the instance is live; the slices hold exactly the counts passed.
-        unsafe {
-            check(
-                ffi::set_real::<ControllerFmu>(self.c, self.inputs.as_ptr(), N_INPUTS, x.as_ptr()),
-                "fmi2SetReal",
-            );
-            check(
-                ffi::get_real::<ControllerFmu>(self.c, self.u.as_ptr(), 3, u.as_mut_ptr()),
-                "fmi2GetReal",
-            );
-            check(ffi::do_step::<ControllerFmu>(self.c, t, H, 1), "fmi2DoStep");
-        }
+        check(self.fmu.set_real(&self.inputs, x), "fmi2SetReal");
+        check(self.fmu.get_real(&self.u, &mut u), "fmi2GetReal");
+        check(self.fmu.do_step(t, H), "fmi2DoStep");
         self.step += 1;
         u
-    }
-}
-
-impl Drop for FmiController {
-    fn drop(&mut self) {
-        // SAFETY: the instance is live and freed once.
-        unsafe {
-            ffi::terminate::<ControllerFmu>(self.c);
-            ffi::free_instance::<ControllerFmu>(self.c);
-        }
     }
 }
 

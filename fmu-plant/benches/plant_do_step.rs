@@ -14,16 +14,11 @@
 //!
 //! Run: `CARGO_TARGET_DIR=/tmp/target-bench cargo bench -p fmu-plant`.
 
-use std::ffi::CString;
 use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use fmi2_export::ffi;
-use fmi2_export::instance::Instance;
-use fmi2_export::sys::{
-    fmi2CallbackFunctions, fmi2Component, fmi2Status_fmi2OK, fmi2Type_fmi2CoSimulation,
-    fmi2ValueReference,
-};
+use fmi2_export::in_process::{check, InProcess};
+use fmi2_export::sys::fmi2ValueReference;
 use fmu_plant::fmu::PlantFmu;
 use fmu_plant::physics::{PlantParams, QuadrotorPlant, TICKS_PER_SECOND};
 
@@ -56,68 +51,26 @@ fn commands() -> Vec<[f64; 3]> {
         .collect()
 }
 
-/// One plant instance created through `fmi2_export::ffi`, initialized at t = 0.
+/// One plant instance driven through the real FMI entry code, initialized at t = 0.
 struct FmiPlant {
-    c: fmi2Component,
+    fmu: InProcess<PlantFmu>,
     u_vr: [fmi2ValueReference; 3],
     y_vr: [fmi2ValueReference; 9],
     steps: u64,
-    // Kept alive for the instance's lifetime (the logger holds copies of nothing else).
-    _callbacks: Box<fmi2CallbackFunctions>,
 }
 
 impl FmiPlant {
     fn new() -> Self {
-        let (table, _vars, guid) = Instance::<PlantFmu>::interface();
-        let vr = |n: &str| table.vr_of(n).unwrap_or_else(|| panic!("no variable {n}"));
-        let u_vr = ["u_x", "u_y", "u_z"].map(vr);
-        let y_vr = [
+        let fmu = InProcess::<PlantFmu>::new(&[], &[]);
+        let u_vr = fmu.vrs(["u_x", "u_y", "u_z"]);
+        let y_vr = fmu.vrs([
             "phi", "theta", "psi", "omega_x", "omega_y", "omega_z", "tau_x", "tau_y", "tau_z",
-        ]
-        .map(vr);
-        let callbacks = Box::new(fmi2CallbackFunctions {
-            // fmi-sys's C shim: formats the varargs and forwards to the `log` crate. Logging is
-            // off, so the plant never calls it in the loop.
-            logger: Some(fmi2_export::sys::logger::callback_logger_handler),
-            allocateMemory: None,
-            freeMemory: None,
-            stepFinished: None,
-            componentEnvironment: std::ptr::null_mut(),
-        });
-        let name = CString::new("plant").unwrap();
-        let guid = CString::new(guid).unwrap();
-        let resources = CString::new(format!("file://{}", std::env::temp_dir().display())).unwrap();
-        // SAFETY: every pointer is valid for the call; the callbacks outlive the instance.
-        unsafe {
-            let c = ffi::instantiate::<PlantFmu>(
-                name.as_ptr(),
-                fmi2Type_fmi2CoSimulation,
-                guid.as_ptr(),
-                resources.as_ptr(),
-                &*callbacks,
-                0,
-                0,
-            );
-            assert!(!c.is_null(), "fmi2Instantiate failed");
-            assert_eq!(
-                ffi::setup_experiment::<PlantFmu>(c, 0, 0.0, 0.0, 0, 0.0),
-                fmi2Status_fmi2OK
-            );
-            assert_eq!(
-                ffi::enter_initialization_mode::<PlantFmu>(c),
-                fmi2Status_fmi2OK
-            );
-            assert_eq!(
-                ffi::exit_initialization_mode::<PlantFmu>(c),
-                fmi2Status_fmi2OK
-            );
-            FmiPlant {
-                c,
-                u_vr,
-                y_vr,
-                steps: 0,
-                _callbacks: callbacks,
-            }
+        ]);
+        FmiPlant {
+            fmu,
+            u_vr,
+            y_vr,
+            steps: 0,
         }
     }
 
@@ -127,27 +80,10 @@ impl FmiPlant {
         // The communication point as a master computes it from a step counter (a float sum
         // t += h would drift past the FMU's 1e-9 relative tolerance over ~1e7 steps).
         let t = self.steps as f64 * H;
-        // SAFETY: a live instance; the arrays hold nvr elements.
-        unsafe {
-            let s1 = ffi::set_real::<PlantFmu>(self.c, self.u_vr.as_ptr(), 3, u.as_ptr());
-            let s2 = ffi::do_step::<PlantFmu>(self.c, t, H, 1);
-            let s3 = ffi::get_real::<PlantFmu>(self.c, self.y_vr.as_ptr(), 9, y.as_mut_ptr());
-            assert!(
-                s1 == fmi2Status_fmi2OK && s2 == fmi2Status_fmi2OK && s3 == fmi2Status_fmi2OK,
-                "FMI call failed at t = {t}: {s1} {s2} {s3}"
-            );
-        }
+        check(self.fmu.set_real(&self.u_vr, u), "fmi2SetReal");
+        check(self.fmu.do_step(t, H), "fmi2DoStep");
+        check(self.fmu.get_real(&self.y_vr, y), "fmi2GetReal");
         self.steps += 1;
-    }
-}
-
-impl Drop for FmiPlant {
-    fn drop(&mut self) {
-        // SAFETY: the instance came from ffi::instantiate and is freed once.
-        unsafe {
-            ffi::terminate::<PlantFmu>(self.c);
-            ffi::free_instance::<PlantFmu>(self.c);
-        }
     }
 }
 
