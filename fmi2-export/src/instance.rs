@@ -139,25 +139,30 @@ impl<M: Fmi2Model> Instance<M> {
 
     pub fn new(logger: Logger) -> Self {
         let (table, vars, guid) = Self::interface();
-        let values = Values::new(table.start_values());
+        let state = Self::initial_state(&table);
         Instance {
             magic: model_magic::<M>(INSTANCE_MAGIC),
             logger,
             table,
             vars,
             guid,
-            state: InstanceState {
-                fsm: FsmState::Instantiated,
-                time: Time::ZERO,
-                start_time: Time::ZERO,
-                stop_time: None,
-                values,
-                model: None,
-                inputs_set: false,
-                outputs_stale: true,
-                last_successful_time: Time::ZERO,
-                terminated: false,
-            },
+            state,
+        }
+    }
+
+    /// The state right after `fmi2Instantiate` (and `fmi2Reset`): start values, no model yet.
+    fn initial_state(table: &VariableTable) -> InstanceState<M> {
+        InstanceState {
+            fsm: FsmState::Instantiated,
+            time: Time::ZERO,
+            start_time: Time::ZERO,
+            stop_time: None,
+            values: Values::new(table.start_values()),
+            model: None,
+            inputs_set: false,
+            outputs_stale: true,
+            last_successful_time: Time::ZERO,
+            terminated: false,
         }
     }
 
@@ -251,8 +256,7 @@ impl<M: Fmi2Model> Instance<M> {
 
     pub fn reset(&mut self) -> CallResult {
         self.check_state("fmi2Reset", allowed::ANY)?;
-        let fresh = Instance::<M>::new(Logger::new(None, std::ptr::null_mut(), "", false));
-        self.state = fresh.state;
+        self.state = Self::initial_state(&self.table);
         self.logger
             .log(Status::Ok, CAT_EVENTS, "reset to the start values");
         Ok(Status::Ok)
@@ -348,6 +352,28 @@ impl<M: Fmi2Model> Instance<M> {
             self.table
                 .check_value(v, x)
                 .map_err(|e| Failure::error(format!("{function}: {e}")))?;
+        }
+        // Parameters may constrain each other (k3 > -1/T_a): the model judges the values as
+        // they would stand after this call, before any is written.
+        if vrs
+            .iter()
+            .any(|&vr| self.table.variables[vr as usize].causality == Causality::Parameter)
+        {
+            let mut tentative = self.state.values.clone();
+            for (&vr, &x) in vrs.iter().zip(vals) {
+                tentative.0[vr as usize] = x;
+            }
+            M::check_parameters(&self.vars, &tentative).map_err(|e| {
+                let set: Vec<String> = vrs
+                    .iter()
+                    .zip(vals)
+                    .map(|(&vr, x)| format!("{} = {x}", self.table.variables[vr as usize].name))
+                    .collect();
+                Failure::error(format!(
+                    "{function}: {e} (refused: this call sets {})",
+                    set.join(", ")
+                ))
+            })?;
         }
         for (&vr, &x) in vrs.iter().zip(vals) {
             let v = &self.table.variables[vr as usize];

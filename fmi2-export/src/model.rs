@@ -111,6 +111,14 @@ pub trait Fmi2Model: Clone + Send + Serialize + DeserializeOwned + 'static {
     /// Declares every variable (in model-description order) and returns the handles.
     fn declare(table: &mut TableBuilder) -> Self::Vars;
 
+    /// Judges parameter values that constrain each other (such as `k3 > -1/T_a`), as they would
+    /// stand after a set; a refusal names the parameter and makes the set fail with nothing
+    /// written. Single-value bounds are the table's business. Called only when a set touches a
+    /// parameter, never in a step.
+    fn check_parameters(_vars: &Self::Vars, _values: &Values) -> Result<(), String> {
+        Ok(())
+    }
+
     /// Builds the model from the parameter and input values at the start time. Called when the
     /// outputs are first needed in initialization mode and at `fmi2ExitInitializationMode`.
     /// Errors (a combination of parameters that makes no sense) name the parameter.

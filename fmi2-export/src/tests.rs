@@ -263,3 +263,55 @@ fn serialized_state_round_trips_and_foreign_bytes_are_refused() {
     let e = state::deserialize::<Integrator>(&bytes, "{another-guid}").unwrap_err();
     assert!(e.contains("another FMU"), "{e}");
 }
+
+/// A model whose parameters constrain each other: `b > a`.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+struct Ordered;
+
+impl Fmi2Model for Ordered {
+    type Vars = (Vr, Vr);
+    fn info() -> ModelInfo {
+        Integrator::info()
+    }
+    fn declare(t: &mut TableBuilder) -> (Vr, Vr) {
+        (
+            t.real_parameter("a", "s", 1.0, ParamBounds::Any, ""),
+            t.real_parameter("b", "s", 2.0, ParamBounds::Any, ""),
+        )
+    }
+    fn check_parameters(v: &(Vr, Vr), values: &Values) -> Result<(), String> {
+        if values.real(v.1) > values.real(v.0) {
+            Ok(())
+        } else {
+            Err("b must be > a".into())
+        }
+    }
+    fn instantiate(_: &(Vr, Vr), _: &Values, _: Time) -> Result<Self, String> {
+        Ok(Ordered)
+    }
+    fn calculate_outputs(&mut self, _: &(Vr, Vr), _: &mut Values, _: Point) -> Result<(), String> {
+        Ok(())
+    }
+    fn do_step(&mut self, _: &(Vr, Vr), _: &mut Values, _: Step, _: bool) -> Result<(), StepError> {
+        Ok(())
+    }
+}
+
+#[test]
+fn related_parameters_are_judged_together_before_anything_is_written() {
+    let mut i: Instance<Ordered> =
+        Instance::new(Logger::new(None, std::ptr::null_mut(), "o", false));
+    let e = i
+        .set("fmi2SetReal", Access::Real, &[0], &[5.0])
+        .unwrap_err();
+    assert!(
+        e.message.contains("b must be > a") && e.message.contains("a = 5"),
+        "{}",
+        e.message
+    );
+    assert_eq!(i.state.values.real(0), 1.0, "nothing written");
+    // Both in one call: judged as they will stand, whatever their order.
+    i.set("fmi2SetReal", Access::Real, &[0, 1], &[5.0, 6.0])
+        .unwrap();
+    assert_eq!((i.state.values.real(0), i.state.values.real(1)), (5.0, 6.0));
+}

@@ -178,6 +178,48 @@ fn write_outputs(vars: &Vars, v: &mut Values, out: &hosmdo_control::ControllerOu
     }
 }
 
+/// The controller's parameters as the variables hold them.
+fn controller_params(vars: &Vars, v: &Values) -> ControllerParams {
+    let axis = |a: usize| {
+        let k = v.real3(&vars.k[a]);
+        let h1 = vars.hosmdo1[a].map(|vr| v.real(vr));
+        let h2 = vars.hosmdo2[a].map(|vr| v.real(vr));
+        let h3 = vars.hosmdo3[a].map(|vr| v.real(vr));
+        AxisParams {
+            feedback: FeedbackGains {
+                k1: k[0],
+                k2: k[1],
+                k3: k[2],
+            },
+            hosmdo1: HosmdoGains::new(h1[0], [h1[1], h1[2], h1[3]]),
+            hosmdo2: HosmdoGains::new(h2[0], [h2[1], h2[2]]),
+            hosmdo3: HosmdoGains::new(h3[0], [h3[1], h3[2]]),
+        }
+    };
+    ControllerParams {
+        axes: [axis(0), axis(1), axis(2)],
+        inertia: v.real3(&vars.j),
+        actuator_time_constant: v.real(vars.t_a),
+        actuator_delay: v.real(vars.t_d),
+        mode: match v.integer(vars.mode) {
+            2 => ControlMode::Reduced,
+            _ => ControlMode::Proposed,
+        },
+        torque_source: match v.integer(vars.torque_source) {
+            2 => TorqueSource::VirtualSensor,
+            _ => TorqueSource::Measured,
+        },
+        discretization: match v.integer(vars.discretization) {
+            2 => Discretization::Taylor,
+            3 => Discretization::Euler,
+            _ => Discretization::Implicit,
+        },
+        command_limit: v.real(vars.u_max),
+        initial_torque: v.real3(&vars.tau_0),
+        delay_capacity: v.integer(vars.delay_capacity).max(1) as usize,
+    }
+}
+
 impl Fmi2Model for ControllerFmu {
     type Vars = Vars;
 
@@ -417,45 +459,14 @@ impl Fmi2Model for ControllerFmu {
         }
     }
 
+    fn check_parameters(vars: &Vars, v: &Values) -> Result<(), String> {
+        controller_params(vars, v)
+            .validate()
+            .map_err(|e| e.to_string())
+    }
+
     fn instantiate(vars: &Vars, v: &Values, _start: Time) -> Result<Self, String> {
-        let axis = |a: usize| {
-            let k = v.real3(&vars.k[a]);
-            let h1 = vars.hosmdo1[a].map(|vr| v.real(vr));
-            let h2 = vars.hosmdo2[a].map(|vr| v.real(vr));
-            let h3 = vars.hosmdo3[a].map(|vr| v.real(vr));
-            AxisParams {
-                feedback: FeedbackGains {
-                    k1: k[0],
-                    k2: k[1],
-                    k3: k[2],
-                },
-                hosmdo1: HosmdoGains::new(h1[0], [h1[1], h1[2], h1[3]]),
-                hosmdo2: HosmdoGains::new(h2[0], [h2[1], h2[2]]),
-                hosmdo3: HosmdoGains::new(h3[0], [h3[1], h3[2]]),
-            }
-        };
-        let params = ControllerParams {
-            axes: [axis(0), axis(1), axis(2)],
-            inertia: v.real3(&vars.j),
-            actuator_time_constant: v.real(vars.t_a),
-            actuator_delay: v.real(vars.t_d),
-            mode: match v.integer(vars.mode) {
-                2 => ControlMode::Reduced,
-                _ => ControlMode::Proposed,
-            },
-            torque_source: match v.integer(vars.torque_source) {
-                2 => TorqueSource::VirtualSensor,
-                _ => TorqueSource::Measured,
-            },
-            discretization: match v.integer(vars.discretization) {
-                2 => Discretization::Taylor,
-                3 => Discretization::Euler,
-                _ => Discretization::Implicit,
-            },
-            command_limit: v.real(vars.u_max),
-            initial_torque: v.real3(&vars.tau_0),
-            delay_capacity: v.integer(vars.delay_capacity).max(1) as usize,
-        };
+        let params = controller_params(vars, v);
         let controller = AttitudeController::new(params).map_err(|e| e.to_string())?;
         let delay_buffer = vec![CommandSample::ZERO; params.delay_buffer_len()];
         Ok(ControllerFmu {
