@@ -171,7 +171,7 @@ pub unsafe fn instantiate<M: Fmi2Model>(
         let logger = Logger::new(f.logger, f.componentEnvironment, name, logging_on != 0);
         let inst = Box::new(Instance::<M>::new(logger));
         match c_str(guid) {
-            None => return refuse("fmuGUID is NULL".into()),
+            None => return refuse("fmuGUID is NULL or not UTF-8".into()),
             Some(g) if g != inst.guid => {
                 return refuse(format!(
                     "Wrong GUID {g}: this binary is {} {}; the modelDescription.xml does not \
@@ -248,7 +248,9 @@ pub unsafe fn set_debug_logging<M: Fmi2Model>(
         let mut names = Vec::with_capacity(n);
         for (i, &p) in cats.iter().enumerate() {
             let name = c_str(p).ok_or_else(|| {
-                Failure::error(format!("fmi2SetDebugLogging: categories[{i}] is NULL"))
+                Failure::error(format!(
+                    "fmi2SetDebugLogging: categories[{i}] is NULL or not UTF-8"
+                ))
             })?;
             if !crate::logging::CATEGORIES.iter().any(|(n, _)| *n == name) {
                 return Err(Failure::error(format!(
