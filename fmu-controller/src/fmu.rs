@@ -161,17 +161,7 @@ fn same_bits(a: &Sample, b: &Sample) -> bool {
 fn write_outputs(vars: &Vars, v: &mut Values, out: &hosmdo_control::ControllerOutputs) {
     v.set_real3(&vars.u, out.u);
     for (vrs, a) in vars.axis_outputs.iter().zip(&out.axes) {
-        let vals = [
-            a.f1_hat,
-            a.f1_d1_hat,
-            a.f1_d2_hat,
-            a.f2_hat,
-            a.f2_d1_hat,
-            a.f3_hat,
-            a.e1,
-            a.e2,
-            a.e3,
-        ];
+        let vals = a.to_array();
         for (vr, x) in vrs.iter().zip(vals) {
             v.set_real(*vr, x);
         }

@@ -330,6 +330,24 @@ pub struct AxisOutputs {
     pub e3: f64,
 }
 
+impl AxisOutputs {
+    /// The outputs in the FMU's declaration order: f1_hat, f1_d1_hat, f1_d2_hat, f2_hat,
+    /// f2_d1_hat, f3_hat, e1, e2, e3.
+    pub fn to_array(&self) -> [f64; 9] {
+        [
+            self.f1_hat,
+            self.f1_d1_hat,
+            self.f1_d2_hat,
+            self.f2_hat,
+            self.f2_d1_hat,
+            self.f3_hat,
+            self.e1,
+            self.e2,
+            self.e3,
+        ]
+    }
+}
+
 /// What the controller outputs for one sample.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]

@@ -267,20 +267,7 @@ fn output_bits(out: &ControllerOutputs) -> Vec<u64> {
         .map(|v| v.to_bits())
         .collect();
     for a in &out.axes {
-        bits.extend(
-            [
-                a.f1_hat,
-                a.f1_d1_hat,
-                a.f1_d2_hat,
-                a.f2_hat,
-                a.f2_d1_hat,
-                a.f3_hat,
-                a.e1,
-                a.e2,
-                a.e3,
-            ]
-            .map(f64::to_bits),
-        );
+        bits.extend(a.to_array().map(f64::to_bits));
     }
     bits
 }
