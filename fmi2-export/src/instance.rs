@@ -442,12 +442,7 @@ impl<M: Fmi2Model> Instance<M> {
             Some(m) => m,
             None => return Err(self.fail("fmi2DoStep: the model was not initialized".into())),
         };
-        match model.do_step(
-            &self.vars,
-            &mut self.state.values,
-            step,
-            self.state.inputs_set,
-        ) {
+        match model.do_step(&self.vars, &mut self.state.values, step) {
             Ok(()) => {
                 self.state.time = end;
                 self.state.last_successful_time = end;
@@ -467,6 +462,10 @@ impl<M: Fmi2Model> Instance<M> {
                 self.logger.log(Status::Discard, CAT_DISCARD, &message);
                 Ok(Status::Discard)
             }
+            Err(StepError::Refused(msg)) => Err(Failure::error(format!(
+                "fmi2DoStep: the step from t = {} by h = {h} is refused: {msg}",
+                step.start.seconds()
+            ))),
             Err(StepError::Error(msg)) => Err(self.fail(format!(
                 "fmi2DoStep: at t = {}: {msg}",
                 step.start.seconds()

@@ -93,6 +93,10 @@ pub enum StepError {
     /// The step cannot be completed (e.g. gimbal lock); the model's state is unchanged.
     /// Becomes `fmi2Discard`.
     Discard(String),
+    /// The step is refused before anything changed (for example, its work would exceed the
+    /// model's documented limit). Becomes `fmi2Error`, but the instance stays usable, as
+    /// after any call refused for its arguments.
+    Refused(String),
     /// The instance is unusable. Becomes `fmi2Error`.
     Error(String),
 }
@@ -135,15 +139,25 @@ pub trait Fmi2Model: Clone + Send + Serialize + DeserializeOwned + 'static {
         point: Point,
     ) -> Result<(), String>;
 
-    /// Advances the model from `step.start` to `step.end` with the inputs held.
-    /// Must not allocate, lock or print.
+    /// Advances the model from `step.start` to `step.end` with the inputs held. Every step is
+    /// a communication point: a sampled model commits the inputs as they stand, whether or not
+    /// they were set since the last step. Must not allocate, lock or print, and its work must
+    /// be bounded (refuse a step that would exceed the bound with [`StepError::Refused`]).
     fn do_step(
         &mut self,
         vars: &Self::Vars,
         values: &mut Values,
         step: Step,
-        inputs_set: bool,
     ) -> Result<(), StepError>;
+
+    /// Judges a state restored by `fmi2SetFMUstate` or `fmi2DeSerializeFMUstate`, after the
+    /// layer has checked every parameter and input in `values` as a set would. The model checks
+    /// what only it knows: its own evolving state is finite, consistent with the parameters
+    /// (buffer sizes, indices), and every later call on it works. A refusal names the culprit;
+    /// the restore then changes nothing.
+    fn validate_restored(&self, _vars: &Self::Vars, _values: &Values) -> Result<(), String> {
+        Ok(())
+    }
 
     /// Whether the model asks the master to stop (`fmi2GetBooleanStatus(fmi2Terminated)`).
     fn wants_to_terminate(&self) -> bool {

@@ -69,7 +69,6 @@ impl Fmi2Model for Integrator {
         v: &V,
         values: &mut Values,
         step: Step,
-        _new: bool,
     ) -> Result<(), StepError> {
         let u = values.real(v.u);
         if u > 100.0 {
@@ -292,7 +291,7 @@ impl Fmi2Model for Ordered {
     fn calculate_outputs(&mut self, _: &(Vr, Vr), _: &mut Values, _: Point) -> Result<(), String> {
         Ok(())
     }
-    fn do_step(&mut self, _: &(Vr, Vr), _: &mut Values, _: Step, _: bool) -> Result<(), StepError> {
+    fn do_step(&mut self, _: &(Vr, Vr), _: &mut Values, _: Step) -> Result<(), StepError> {
         Ok(())
     }
 }

@@ -1,11 +1,12 @@
 //! The controller's variable table and its glue to the FMI layer: which inputs form a sample,
 //! when a sample is new, and what is committed when. The control law is `hosmdo-control`.
 //!
-//! Timing (equations.md, "When a sample is new"): an input set since the last `fmi2DoStep`
-//! makes a new sample. Outputs are then the evaluation of that sample against the committed
-//! state, recomputed on each read without changing it; `fmi2DoStep` commits it (and the
-//! explicit schemes advance over the step). With no new sample the outputs are those the last
-//! step committed, and the step advances time only.
+//! Timing: every `fmi2DoStep(t_k, h)` commits the sample at t_k, the inputs as they stand,
+//! whether or not a master set them again since the last step, so a master that sets unchanged
+//! values once gets the same trajectory as one that sets them every step. What a read shows:
+//! after an input was set since the last step, the evaluation of the current inputs against the
+//! committed state (recomputed on each read without changing it, reused by the commit); with
+//! no input set since the step, the outputs that step committed.
 
 use fmi2_export::{
     DefaultExperiment, Dependencies, EnumType, Fmi2Model, ModelInfo, ParamBounds, Point, Step,
@@ -488,12 +489,7 @@ impl Fmi2Model for ControllerFmu {
         vars: &Vars,
         v: &mut Values,
         step: Step,
-        inputs_set: bool,
     ) -> Result<(), StepError> {
-        if !inputs_set {
-            // No new sample: the held sample is never absorbed twice; time advances only.
-            return Ok(());
-        }
         let e = self
             .evaluation(vars, v, step.start)
             .map_err(StepError::Error)?;

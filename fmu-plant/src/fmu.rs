@@ -302,7 +302,6 @@ impl Fmi2Model for PlantFmu {
         vars: &Vars,
         v: &mut Values,
         step: Step,
-        _inputs_set: bool,
     ) -> Result<(), StepError> {
         let u = v.real3(&vars.u);
         let d = v.real3(&vars.d_tau);

@@ -144,7 +144,6 @@ impl Fmi2Model for AttitudeReference {
         _vars: &Vars,
         _v: &mut Values,
         _step: Step,
-        _inputs_set: bool,
     ) -> Result<(), StepError> {
         // Analytic in time: nothing to integrate; the outputs are evaluated at the new time.
         Ok(())
