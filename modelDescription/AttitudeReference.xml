@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="AttitudeReference" guid="{3163cf03-13e4-54c1-9f21-bbf304038313}" description="Desired quadrotor attitude (ZYX Euler angles) and its first three time derivatives, analytic" version="0.1.0" generationTool="fmi2-export (Rust)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="AttitudeReference" guid="{d0f38165-d2a9-5895-b73d-8c6bc5429ccc}" description="Desired quadrotor attitude (ZYX Euler angles) and its first three time derivatives, analytic" version="0.1.0" generationTool="fmi2-export (Rust)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="attitude_reference" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -40,7 +40,7 @@
     <Category name="logStatusFatal" description="Fatal errors (always reported)"/>
     <Category name="logEvents" description="Initialization, steps that end early, resets"/>
     <Category name="logAll" description="Everything above and below"/>
-    <Category name="logCalls" description="A trace of every FMI call with its arguments (off by default, switched on only by name)"/>
+    <Category name="logCalls" description="A trace of every FMI call (on with loggingOn or with every category, or by name)"/>
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="50.0" stepSize="0.001"/>
   <ModelVariables>
@@ -154,18 +154,18 @@
       <Unknown index="12" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="1"/>
-      <Unknown index="2"/>
-      <Unknown index="3"/>
-      <Unknown index="4"/>
-      <Unknown index="5"/>
-      <Unknown index="6"/>
-      <Unknown index="7"/>
-      <Unknown index="8"/>
-      <Unknown index="9"/>
-      <Unknown index="10"/>
-      <Unknown index="11"/>
-      <Unknown index="12"/>
+      <Unknown index="1" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31"/>
+      <Unknown index="2" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31"/>
+      <Unknown index="3" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31"/>
+      <Unknown index="4" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31"/>
+      <Unknown index="5" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31"/>
+      <Unknown index="6" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31"/>
+      <Unknown index="7" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31"/>
+      <Unknown index="8" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31"/>
+      <Unknown index="9" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31"/>
+      <Unknown index="10" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31"/>
+      <Unknown index="11" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31"/>
+      <Unknown index="12" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="QuadrotorAttitudePlant" guid="{3701e9fb-74af-5481-bf6a-244623a8c26d}" description="Quadrotor attitude dynamics: ZYX Euler kinematics, rigid body with gyroscopic coupling, first-order-plus-time-delay actuator per axis" version="0.1.0" generationTool="fmi2-export (Rust)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="QuadrotorAttitudePlant" guid="{55f97e54-afc1-5d77-990e-bba8740573d4}" description="Quadrotor attitude dynamics: ZYX Euler kinematics, rigid body with gyroscopic coupling, first-order-plus-time-delay actuator per axis" version="0.1.0" generationTool="fmi2-export (Rust)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="quadrotor_attitude_plant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N.m">
@@ -38,7 +38,7 @@
     <Category name="logStatusFatal" description="Fatal errors (always reported)"/>
     <Category name="logEvents" description="Initialization, steps that end early, resets"/>
     <Category name="logAll" description="Everything above and below"/>
-    <Category name="logCalls" description="A trace of every FMI call with its arguments (off by default, switched on only by name)"/>
+    <Category name="logCalls" description="A trace of every FMI call (on with loggingOn or with every category, or by name)"/>
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="50.0" stepSize="0.001"/>
   <ModelVariables>
@@ -221,33 +221,33 @@
       <Unknown index="33" dependencies="4 5 6" dependenciesKind="dependent dependent dependent"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="7"/>
-      <Unknown index="8"/>
-      <Unknown index="9"/>
-      <Unknown index="10"/>
-      <Unknown index="11"/>
-      <Unknown index="12"/>
-      <Unknown index="13"/>
-      <Unknown index="14"/>
-      <Unknown index="15"/>
-      <Unknown index="16"/>
-      <Unknown index="17"/>
-      <Unknown index="18"/>
-      <Unknown index="19"/>
-      <Unknown index="20"/>
-      <Unknown index="21"/>
-      <Unknown index="22"/>
-      <Unknown index="23"/>
-      <Unknown index="24"/>
-      <Unknown index="25"/>
-      <Unknown index="26"/>
-      <Unknown index="27"/>
-      <Unknown index="28"/>
-      <Unknown index="29"/>
-      <Unknown index="30"/>
-      <Unknown index="31"/>
-      <Unknown index="32"/>
-      <Unknown index="33"/>
+      <Unknown index="7" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
+      <Unknown index="8" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
+      <Unknown index="9" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
+      <Unknown index="10" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
+      <Unknown index="11" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
+      <Unknown index="12" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
+      <Unknown index="13" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
+      <Unknown index="14" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
+      <Unknown index="15" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
+      <Unknown index="16" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
+      <Unknown index="17" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
+      <Unknown index="18" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
+      <Unknown index="19" dependencies="4 5 6 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
+      <Unknown index="20" dependencies="4 5 6 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
+      <Unknown index="21" dependencies="4 5 6 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
+      <Unknown index="22" dependencies="1 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
+      <Unknown index="23" dependencies="2 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
+      <Unknown index="24" dependencies="3 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
+      <Unknown index="25" dependencies="4 5 6 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
+      <Unknown index="26" dependencies="4 5 6 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
+      <Unknown index="27" dependencies="4 5 6 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
+      <Unknown index="28" dependencies="1 2 3 4 5 6 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
+      <Unknown index="29" dependencies="1 2 3 4 5 6 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
+      <Unknown index="30" dependencies="1 2 3 4 5 6 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
+      <Unknown index="31" dependencies="4 5 6 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
+      <Unknown index="32" dependencies="4 5 6 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
+      <Unknown index="33" dependencies="4 5 6 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

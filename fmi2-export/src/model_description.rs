@@ -78,7 +78,9 @@ fn unit_def(name: &str) -> Option<&'static UnitDef> {
     UNITS.iter().find(|u| u.name == name)
 }
 
-/// Escapes a string for an XML attribute value.
+/// Escapes a string for an XML attribute value. Tab, newline and carriage return are written
+/// as references (an attribute would otherwise normalize them to spaces); [`check_text`] has
+/// refused every other control character, which XML 1.0 forbids even as a reference.
 fn esc(s: &str) -> String {
     let mut o = String::with_capacity(s.len());
     for c in s.chars() {
@@ -97,19 +99,63 @@ fn esc(s: &str) -> String {
     o
 }
 
-/// Shortest decimal that reads back to the same f64 (Rust's `Display` for f64 does this),
-/// written the XML way (`1e-9`, not `0.000000001`, is fine either way for xs:double).
+/// Refuses text that XML 1.0 cannot carry: control characters other than tab, newline and
+/// carriage return, and the non-characters U+FFFE and U+FFFF.
+fn check_text(what: &str, s: &str) -> Result<(), String> {
+    match s.chars().find(|&c| {
+        ((c as u32) < 0x20 && !matches!(c, '\t' | '\n' | '\r'))
+            || c == '\u{fffe}'
+            || c == '\u{ffff}'
+    }) {
+        Some(c) => Err(format!(
+            "{what} contains U+{:04X}, which XML 1.0 cannot carry",
+            c as u32
+        )),
+        None => Ok(()),
+    }
+}
+
+/// Shortest decimal that reads back to the same f64 (Rust's `Display` for f64 does this), in
+/// the xs:double lexical space: `INF`, `-INF` and `NaN` for the special values.
 fn num(x: f64) -> String {
+    if x.is_nan() {
+        return "NaN".into();
+    }
+    if x.is_infinite() {
+        return if x > 0.0 { "INF" } else { "-INF" }.into();
+    }
     let s = format!("{x}");
-    if s.contains('.') || s.contains('e') || s.contains("inf") || s.contains("NaN") {
+    if s.contains('.') || s.contains('e') {
         s
     } else {
         format!("{s}.0")
     }
 }
 
+/// Every text of the interface, checked before anything is written.
+fn check_texts(info: &ModelInfo, table: &VariableTable) -> Result<(), String> {
+    check_text("modelName", info.model_name)?;
+    check_text("modelIdentifier", info.model_identifier)?;
+    check_text("description", info.description)?;
+    check_text("version", info.version)?;
+    for v in &table.variables {
+        check_text(&format!("variable name {:?}", v.name), &v.name)?;
+        check_text(&format!("description of {}", v.name), &v.description)?;
+    }
+    for t in &table.enum_types {
+        check_text(&format!("type {}", t.name), t.name)?;
+        check_text(&format!("description of type {}", t.name), t.description)?;
+        for (n, d) in t.items {
+            check_text(&format!("item {n} of {}", t.name), n)?;
+            check_text(&format!("description of item {n} of {}", t.name), d)?;
+        }
+    }
+    Ok(())
+}
+
 /// The model description for a table, with the given GUID.
 pub fn write(info: &ModelInfo, table: &VariableTable, guid: &str) -> Result<String, String> {
+    check_texts(info, table)?;
     let mut x = String::with_capacity(32 * 1024);
     x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     let _ = writeln!(
@@ -310,61 +356,76 @@ pub fn write(info: &ModelInfo, table: &VariableTable, guid: &str) -> Result<Stri
         .filter(|(_, v)| v.causality == Causality::Output)
         .map(|(i, v)| (i + 1, v))
         .collect();
-    if !outputs.is_empty() {
-        x.push_str("    <Outputs>\n");
-        for (i, v) in &outputs {
-            let deps: Vec<usize> = match &v.dependencies {
-                Dependencies::None => vec![],
-                Dependencies::AllInputs => inputs.clone(),
-                Dependencies::Inputs(names) => {
-                    let mut d = Vec::new();
-                    for n in names {
-                        d.push(index_of(n).ok_or_else(|| {
-                            format!("output {} depends on unknown variable {n}", v.name)
-                        })?);
-                    }
-                    d.sort_unstable();
-                    d
+    // Each output's direct dependencies on inputs, as 1-based indices.
+    let mut output_deps: Vec<(usize, Vec<usize>)> = Vec::with_capacity(outputs.len());
+    for (i, v) in &outputs {
+        let deps: Vec<usize> = match &v.dependencies {
+            Dependencies::None => vec![],
+            Dependencies::AllInputs => inputs.clone(),
+            Dependencies::Inputs(names) => {
+                let mut d = Vec::new();
+                for n in names {
+                    d.push(index_of(n).ok_or_else(|| {
+                        format!("output {} depends on unknown variable {n}", v.name)
+                    })?);
                 }
-            };
-            let list = deps
-                .iter()
-                .map(|d| d.to_string())
-                .collect::<Vec<_>>()
-                .join(" ");
-            let kinds = deps
-                .iter()
-                .map(|_| "dependent")
-                .collect::<Vec<_>>()
-                .join(" ");
+                d.sort_unstable();
+                d
+            }
+        };
+        output_deps.push((*i, deps));
+    }
+    let list = |deps: &[usize]| {
+        deps.iter()
+            .map(|d| d.to_string())
+            .collect::<Vec<_>>()
+            .join(" ")
+    };
+    if !output_deps.is_empty() {
+        x.push_str("    <Outputs>\n");
+        for (i, deps) in &output_deps {
             if deps.is_empty() {
                 let _ = writeln!(x, "      <Unknown index=\"{i}\" dependencies=\"\"/>");
             } else {
+                let kinds = vec!["dependent"; deps.len()].join(" ");
                 let _ = writeln!(
                     x,
-                    "      <Unknown index=\"{i}\" dependencies=\"{list}\" dependenciesKind=\"{kinds}\"/>"
+                    "      <Unknown index=\"{i}\" dependencies=\"{}\" dependenciesKind=\"{kinds}\"/>",
+                    list(deps)
                 );
             }
         }
         x.push_str("    </Outputs>\n");
     }
-    // InitialUnknowns: outputs with initial calculated/approx, and calculated parameters. The
-    // dependencies attribute is omitted: each may depend on every known at initialization.
-    let initial_unknowns: Vec<usize> = table
+    // InitialUnknowns: every calculated output. At initialization an output depends on the
+    // inputs it depends on in a step and on the parameters (the initial state, the model's
+    // constants); listing them, rather than omitting the attribute ("depends on every known",
+    // inputs included), tells a master such as OMSimulator that the plant's measured outputs
+    // close no algebraic loop with the controller.
+    let parameters: Vec<usize> = table
         .variables
         .iter()
         .enumerate()
-        .filter(|(_, v)| {
-            (v.causality == Causality::Output
-                && matches!(v.initial, Some(Initial::Calculated | Initial::Approx)))
-                || v.causality == Causality::CalculatedParameter
-        })
+        .filter(|(_, v)| v.causality == Causality::Parameter)
         .map(|(i, _)| i + 1)
+        .collect();
+    let initial_unknowns: Vec<(usize, Vec<usize>)> = output_deps
+        .iter()
+        .filter(|(i, _)| matches!(table.variables[i - 1].initial, Some(Initial::Calculated)))
+        .map(|(i, deps)| {
+            let mut d: Vec<usize> = deps.iter().chain(&parameters).copied().collect();
+            d.sort_unstable();
+            (*i, d)
+        })
         .collect();
     if !initial_unknowns.is_empty() {
         x.push_str("    <InitialUnknowns>\n");
-        for i in initial_unknowns {
-            let _ = writeln!(x, "      <Unknown index=\"{i}\"/>");
+        for (i, deps) in &initial_unknowns {
+            let _ = writeln!(
+                x,
+                "      <Unknown index=\"{i}\" dependencies=\"{}\"/>",
+                list(deps)
+            );
         }
         x.push_str("    </InitialUnknowns>\n");
     }
