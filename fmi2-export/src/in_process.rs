@@ -11,7 +11,7 @@ use fmi_sys::fmi2::{
 };
 
 use crate::ffi;
-use crate::instance::Instance;
+use crate::instance::Interface;
 use crate::model::Fmi2Model;
 use crate::variables::VariableTable;
 
@@ -34,7 +34,7 @@ impl<M: Fmi2Model> InProcess<M> {
     /// without a stop time, applies the Real and Integer start values given by name, and
     /// leaves initialization mode.
     pub fn new(reals: &[(&str, f64)], integers: &[(&str, i32)]) -> Self {
-        let (table, _, guid) = Instance::<M>::interface();
+        let Interface { table, guid, .. } = Interface::<M>::new();
         let callbacks = Box::new(fmi2CallbackFunctions {
             logger: Some(fmi_sys::fmi2::logger::callback_logger_handler),
             allocateMemory: None,
