@@ -1,14 +1,20 @@
-//! The C side of the layer: pointer checks, panic containment, logging of every refusal, and
-//! translation to [`Instance`]. [`export_fmu!`](crate::export_fmu) instantiates these generic
-//! functions for one model as the 34 `fmi2*` symbols.
+//! The C side of the layer: handles resolved through the registry, the calling-sequence state
+//! checked first (one mask per entry point, in one place), then the pointer arguments, panic
+//! containment around everything (logging included), every refusal logged, and translation
+//! to [`Instance`]. [`export_fmu!`](crate::export_fmu) instantiates these generic functions
+//! for one model as the 34 `fmi2*` symbols.
 
+use std::cell::{Cell, RefCell};
 use std::ffi::CStr;
 use std::os::raw::c_char;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use fmi_sys::fmi2::*;
 
-use crate::instance::{allowed, model_magic, Failure, Instance, InstanceState, INSTANCE_MAGIC};
+use crate::handles::{self, Owner};
+use crate::instance::{
+    allowed, model_magic, Failure, Instance, InstanceState, Interface, INSTANCE_MAGIC,
+};
 use crate::logging::{
     log_without_instance, Logger, Status, CAT_CALLS, CAT_DISCARD, CAT_ERROR, CAT_EVENTS,
     CAT_WARNING,
@@ -20,72 +26,176 @@ use crate::variables::Access;
 
 const ERROR: fmi2Status = fmi2Status_fmi2Error;
 
-/// A snapshot behind an `fmi2FMUstate`.
-#[repr(C)]
+/// An entry point: its name (in every message) and the states it may be called in.
+pub struct Entry {
+    pub name: &'static str,
+    pub allowed: allowed::Mask,
+}
+
+macro_rules! entries {
+    ($($id:ident = $name:literal, $mask:ident;)*) => {
+        /// The entry points that act on an instance, with the states the standard allows.
+        pub mod entry {
+            use super::{allowed, Entry};
+            $(pub const $id: Entry = Entry { name: $name, allowed: allowed::$mask };)*
+        }
+    };
+}
+
+entries! {
+    SET_DEBUG_LOGGING = "fmi2SetDebugLogging", ANY;
+    SETUP_EXPERIMENT = "fmi2SetupExperiment", SETUP;
+    ENTER_INITIALIZATION_MODE = "fmi2EnterInitializationMode", SETUP;
+    EXIT_INITIALIZATION_MODE = "fmi2ExitInitializationMode", EXIT_INIT;
+    TERMINATE = "fmi2Terminate", TERMINATE;
+    RESET = "fmi2Reset", ANY;
+    GET_REAL = "fmi2GetReal", GET;
+    GET_INTEGER = "fmi2GetInteger", GET;
+    GET_BOOLEAN = "fmi2GetBoolean", GET;
+    GET_STRING = "fmi2GetString", GET;
+    SET_REAL = "fmi2SetReal", SET;
+    SET_INTEGER = "fmi2SetInteger", SET;
+    SET_BOOLEAN = "fmi2SetBoolean", SET;
+    SET_STRING = "fmi2SetString", SET;
+    GET_FMU_STATE = "fmi2GetFMUstate", ANY;
+    SET_FMU_STATE = "fmi2SetFMUstate", ANY;
+    FREE_FMU_STATE = "fmi2FreeFMUstate", ANY;
+    SERIALIZED_FMU_STATE_SIZE = "fmi2SerializedFMUstateSize", ANY;
+    SERIALIZE_FMU_STATE = "fmi2SerializeFMUstate", ANY;
+    DESERIALIZE_FMU_STATE = "fmi2DeSerializeFMUstate", ANY;
+    GET_DIRECTIONAL_DERIVATIVE = "fmi2GetDirectionalDerivative", DIRECTIONAL;
+    SET_REAL_INPUT_DERIVATIVES = "fmi2SetRealInputDerivatives", INPUT_DERIVATIVES;
+    GET_REAL_OUTPUT_DERIVATIVES = "fmi2GetRealOutputDerivatives", OUTPUT_DERIVATIVES;
+    DO_STEP = "fmi2DoStep", DO_STEP;
+    CANCEL_STEP = "fmi2CancelStep", NONE;
+    GET_STATUS = "fmi2GetStatus", STATUS;
+    GET_REAL_STATUS = "fmi2GetRealStatus", STATUS;
+    GET_INTEGER_STATUS = "fmi2GetIntegerStatus", STATUS;
+    GET_BOOLEAN_STATUS = "fmi2GetBooleanStatus", STATUS;
+    GET_STRING_STATUS = "fmi2GetStringStatus", STATUS;
+}
+
+/// A snapshot behind an `fmi2FMUstate` handle.
 pub struct Snapshot<M: Fmi2Model> {
-    magic: u64,
+    /// The handle of the instance that made it, which frees it when it is freed itself.
+    creator: usize,
     state: InstanceState<M>,
 }
 
 const SNAPSHOT_MAGIC: u64 = 0x464d_4932_534e_4150; // "FMI2SNAP"
 
-fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
+fn instances<M: Fmi2Model>() -> Owner {
+    Owner(model_magic::<M>(INSTANCE_MAGIC))
+}
+
+fn snapshots<M: Fmi2Model>() -> Owner {
+    Owner(model_magic::<M>(SNAPSHOT_MAGIC))
+}
+
+// --- panics -------------------------------------------------------------------------------
+
+thread_local! {
+    /// How deep this thread is inside entry points of this layer.
+    static IN_ENTRY_POINT: Cell<u32> = const { Cell::new(0) };
+    /// The last panic caught inside an entry point, as the panic hook described it.
+    static CAUGHT_PANIC: RefCell<Option<String>> = const { RefCell::new(None) };
+}
+
+/// Installs (once) a panic hook that keeps a panic inside an entry point out of the host's
+/// stderr: its description (message and location) goes into the FMU's log instead. Panics
+/// elsewhere go to the hook that was there before.
+fn install_panic_hook() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        let previous = std::panic::take_hook();
+        std::panic::set_hook(Box::new(move |info| {
+            if IN_ENTRY_POINT.with(Cell::get) > 0 {
+                let text = info.to_string().replace('\n', " ");
+                CAUGHT_PANIC.with(|c| *c.borrow_mut() = Some(text));
+            } else {
+                previous(info);
+            }
+        }));
+    });
+}
+
+/// Runs `f` with panics contained: a panic becomes `Err` with its description.
+fn contained<T>(f: impl FnOnce() -> T) -> Result<T, String> {
+    struct Depth;
+    impl Drop for Depth {
+        fn drop(&mut self) {
+            IN_ENTRY_POINT.with(|d| d.set(d.get() - 1));
+        }
+    }
+    IN_ENTRY_POINT.with(|d| d.set(d.get() + 1));
+    let _depth = Depth;
+    catch_unwind(AssertUnwindSafe(f)).map_err(|p| {
+        CAUGHT_PANIC
+            .with(|c| c.borrow_mut().take())
+            .unwrap_or_else(|| panic_payload(p.as_ref()))
+    })
+}
+
+fn panic_payload(p: &(dyn std::any::Any + Send)) -> String {
     if let Some(s) = p.downcast_ref::<&str>() {
         (*s).to_string()
     } else if let Some(s) = p.downcast_ref::<String>() {
         s.clone()
     } else {
-        "unknown panic".to_string()
+        "a panic without a message".to_string()
     }
 }
 
-/// Resolves `c` to a live instance, or `None` for NULL or a pointer that is not one of ours
-/// (the magic is per model: another FMU's instance is not one of ours).
-unsafe fn instance<'a, M: Fmi2Model>(c: fmi2Component) -> Option<&'a mut Instance<M>> {
-    if c.is_null() {
-        return None;
-    }
-    let inst = c as *mut Instance<M>;
-    // SAFETY: non-null; the magic is the first field of a repr(C) struct, so reading it is
-    // the least we can touch to tell a live instance from a freed one.
-    if (*inst).magic != model_magic::<M>(INSTANCE_MAGIC) {
-        return None;
-    }
-    Some(&mut *inst)
-}
+// --- the call wrapper ---------------------------------------------------------------------
 
-/// Runs one call on an instance: NULL and foreign handles refused, panics caught (the
-/// instance then moves to Error), every failure logged with its reason.
+/// Runs one call on an instance: the handle resolved (NULL, freed and foreign handles are
+/// refused without touching memory), the state checked first, then `f`; every failure logged
+/// with its reason; a panic anywhere (logging included) caught, after which the instance is in
+/// the Error state.
 unsafe fn call<M: Fmi2Model>(
     c: fmi2Component,
-    function: &'static str,
+    entry: &Entry,
     f: impl FnOnce(&mut Instance<M>) -> Result<Status, Failure>,
 ) -> fmi2Status {
-    let Some(inst) = instance::<M>(c) else {
+    let Some(ptr) = handles::resolve(instances::<M>(), c) else {
+        // No instance, hence no logger to say so through.
         return ERROR;
     };
-    if inst.logger.tracing() {
-        inst.logger.log(Status::Ok, CAT_CALLS, function);
-    }
-    let ptr: *mut Instance<M> = inst;
-    match catch_unwind(AssertUnwindSafe(|| f(&mut *ptr))) {
-        Ok(Ok(s)) => s.code(),
-        Ok(Err(fail)) => {
-            let cat = match fail.status {
-                Status::Discard => CAT_DISCARD,
-                _ => CAT_ERROR,
-            };
-            (*ptr).logger.log(fail.status, cat, &fail.message);
-            fail.status.code()
+    let inst = ptr as *mut Instance<M>;
+    let outcome = contained(|| {
+        // SAFETY: the registry holds only live instances of M.
+        let inst = &mut *inst;
+        if inst.logger.tracing() {
+            inst.logger.log(Status::Ok, CAT_CALLS, entry.name);
         }
-        Err(p) => {
-            let inst = &mut *ptr;
-            let msg = inst.fail(format!(
-                "{function}: internal error (a panic was caught at the FMI boundary: {}); \
-                 the instance is now in the Error state",
-                panic_message(p.as_ref())
-            ));
-            inst.logger.error(&msg.message);
+        match inst
+            .check_state(entry.name, entry.allowed)
+            .and_then(|()| f(inst))
+        {
+            Ok(s) => s.code(),
+            Err(fail) => {
+                let cat = match fail.status {
+                    Status::Discard => CAT_DISCARD,
+                    _ => CAT_ERROR,
+                };
+                inst.logger.log(fail.status, cat, &fail.message);
+                fail.status.code()
+            }
+        }
+    });
+    match outcome {
+        Ok(code) => code,
+        Err(panic) => {
+            // SAFETY: as above; the panicking closure no longer holds its borrow.
+            let inst = &mut *inst;
+            inst.state.fsm = crate::instance::FsmState::Error;
+            let _ = contained(|| {
+                inst.logger.error(&format!(
+                    "{}: internal error (a panic was caught at the FMI boundary: {panic}); the \
+                     instance is now in the Error state",
+                    entry.name
+                ))
+            });
             ERROR
         }
     }
@@ -131,6 +241,8 @@ pub fn version() -> *const c_char {
     fmi2Version.as_ptr() as *const c_char
 }
 
+// --- instances ----------------------------------------------------------------------------
+
 /// # Safety
 /// Arguments as `fmi2Instantiate` of the FMI 2.0 standard; every pointer may be NULL.
 pub unsafe fn instantiate<M: Fmi2Model>(
@@ -142,47 +254,58 @@ pub unsafe fn instantiate<M: Fmi2Model>(
     _visible: fmi2Boolean,
     logging_on: fmi2Boolean,
 ) -> fmi2Component {
-    let result = catch_unwind(AssertUnwindSafe(|| {
-        let name = c_str(instance_name).unwrap_or("");
-        let shown = if name.is_empty() { "?" } else { name };
-        if functions.is_null() {
-            return std::ptr::null_mut();
+    install_panic_hook();
+    let name = c_str(instance_name).unwrap_or("");
+    let shown = if name.trim().is_empty() { "?" } else { name };
+    let refuse = |msg: &str| {
+        let _ = contained(|| {
+            log_without_instance(functions, shown, &format!("fmi2Instantiate: {msg}"))
+        });
+        std::ptr::null_mut()
+    };
+    let made = contained(|| {
+        // Every argument is checked before anything is built.
+        if functions.is_null() || (*functions).logger.is_none() {
+            return Err("functions or functions->logger is NULL".to_string());
         }
-        let f = &*functions;
-        if f.logger.is_none() {
-            return std::ptr::null_mut();
-        }
-        let refuse = |msg: String| {
-            log_without_instance(functions, shown, &format!("fmi2Instantiate: {msg}"));
-            std::ptr::null_mut()
-        };
         if instance_name.is_null() {
-            return refuse("instanceName is NULL".into());
+            return Err("instanceName is NULL".into());
         }
-        if name.is_empty() {
-            return refuse("instanceName is empty (or not UTF-8)".into());
+        if name.trim().is_empty() {
+            return Err("instanceName is empty, blank or not UTF-8".into());
         }
         if fmu_type != fmi2Type_fmi2CoSimulation {
-            return refuse(format!(
+            return Err(format!(
                 "fmuType = {fmu_type}: {} is a co-simulation FMU only (fmi2CoSimulation = 1)",
                 M::info().model_name
             ));
         }
-        let logger = Logger::new(f.logger, f.componentEnvironment, name, logging_on != 0);
-        let inst = Box::new(Instance::<M>::new(logger));
+        let interface = Interface::<M>::new();
         match c_str(guid) {
-            None => return refuse("fmuGUID is NULL or not UTF-8".into()),
-            Some(g) if g != inst.guid => {
-                return refuse(format!(
+            None => return Err("fmuGUID is NULL or not UTF-8".into()),
+            Some(g) if g != interface.guid => {
+                return Err(format!(
                     "Wrong GUID {g}: this binary is {} {}; the modelDescription.xml does not \
                      belong to it",
                     M::info().model_name,
-                    inst.guid
+                    interface.guid
                 ))
             }
             Some(_) => {}
         }
-        match parse_resource_location(c_str(resource_location)) {
+        let resources = parse_resource_location(c_str(resource_location));
+        let f = &*functions;
+        let logger = Logger::new(f.logger, f.componentEnvironment, name, logging_on != 0);
+        let inst = Box::into_raw(Box::new(Instance::from_interface(logger, interface)));
+        let Some(handle) = handles::register(instances::<M>(), inst as *mut ()) else {
+            drop(Box::from_raw(inst));
+            return Err(format!(
+                "too many live instances in this process (at most {})",
+                handles::CAPACITY
+            ));
+        };
+        let inst = &*inst;
+        match resources {
             Ok(path) => inst.logger.log(
                 Status::Ok,
                 CAT_EVENTS,
@@ -196,33 +319,29 @@ pub unsafe fn instantiate<M: Fmi2Model>(
                 &format!("fmi2Instantiate: fmuResourceLocation ignored: {e}"),
             ),
         }
-        Box::into_raw(inst) as fmi2Component
-    }));
-    match result {
-        Ok(c) => c,
-        Err(p) => {
-            log_without_instance(
-                functions,
-                "?",
-                &format!(
-                    "fmi2Instantiate: internal error: {}",
-                    panic_message(p.as_ref())
-                ),
-            );
-            std::ptr::null_mut()
-        }
+        Ok(handle)
+    });
+    match made {
+        Ok(Ok(handle)) => handle,
+        Ok(Err(msg)) => refuse(&msg),
+        Err(panic) => refuse(&format!("internal error: {panic}")),
     }
 }
 
 /// # Safety
-/// `c` is NULL or a component returned by `fmi2Instantiate` of this FMU.
+/// `c` is anything: NULL, a live, freed or foreign handle (only a live one is acted on).
 pub unsafe fn free_instance<M: Fmi2Model>(c: fmi2Component) {
-    let _ = catch_unwind(AssertUnwindSafe(|| {
-        if let Some(inst) = instance::<M>(c) {
-            inst.magic = 0;
-            drop(Box::from_raw(inst as *mut Instance<M>));
+    let _ = contained(|| {
+        if let Some(ptr) = handles::release(instances::<M>(), c) {
+            let inst = Box::from_raw(ptr as *mut Instance<M>);
+            for &s in &inst.snapshots {
+                if let Some(p) = handles::release(snapshots::<M>(), s as *const _) {
+                    drop(Box::from_raw(p as *mut Snapshot<M>));
+                }
+            }
+            drop(inst);
         }
-    }));
+    });
 }
 
 /// # Safety
@@ -233,28 +352,24 @@ pub unsafe fn set_debug_logging<M: Fmi2Model>(
     n: usize,
     categories: *const fmi2String,
 ) -> fmi2Status {
-    call::<M>(c, "fmi2SetDebugLogging", |inst| {
-        inst.check_state("fmi2SetDebugLogging", allowed::ANY)?;
+    const F: &str = entry::SET_DEBUG_LOGGING.name;
+    call::<M>(c, &entry::SET_DEBUG_LOGGING, |inst| {
         let on = on != 0;
         if n == 0 {
             inst.logger.set_all(on);
             return Ok(Status::Ok);
         }
         let cats = in_slice(categories, n).ok_or_else(|| {
-            Failure::error(format!(
-                "fmi2SetDebugLogging: categories is NULL but nCategories = {n}"
-            ))
+            Failure::error(format!("{F}: categories is NULL but nCategories = {n}"))
         })?;
-        let mut names = Vec::with_capacity(n);
+        // All names are checked before any category is switched.
         for (i, &p) in cats.iter().enumerate() {
             let name = c_str(p).ok_or_else(|| {
-                Failure::error(format!(
-                    "fmi2SetDebugLogging: categories[{i}] is NULL or not UTF-8"
-                ))
+                Failure::error(format!("{F}: categories[{i}] is NULL or not UTF-8"))
             })?;
             if !crate::logging::CATEGORIES.iter().any(|(n, _)| *n == name) {
                 return Err(Failure::error(format!(
-                    "fmi2SetDebugLogging: unknown log category {name:?} (declared: {})",
+                    "{F}: unknown log category {name:?} (declared: {})",
                     crate::logging::CATEGORIES
                         .iter()
                         .map(|(n, _)| *n)
@@ -262,10 +377,9 @@ pub unsafe fn set_debug_logging<M: Fmi2Model>(
                         .join(", ")
                 )));
             }
-            names.push(name);
         }
-        for name in names {
-            inst.logger.set_category(name, on);
+        for &p in cats {
+            inst.logger.set_category(c_str(p).unwrap_or_default(), on);
         }
         Ok(Status::Ok)
     })
@@ -281,38 +395,40 @@ pub unsafe fn setup_experiment<M: Fmi2Model>(
     stop_defined: fmi2Boolean,
     stop: fmi2Real,
 ) -> fmi2Status {
-    call::<M>(c, "fmi2SetupExperiment", |inst| {
+    call::<M>(c, &entry::SETUP_EXPERIMENT, |inst| {
         inst.setup_experiment(start, (stop_defined != 0).then_some(stop))
     })
 }
 
 /// # Safety
-/// `c` as returned by `fmi2Instantiate`, or NULL.
+/// `c` is anything (only a live handle is acted on).
 pub unsafe fn enter_initialization_mode<M: Fmi2Model>(c: fmi2Component) -> fmi2Status {
-    call::<M>(c, "fmi2EnterInitializationMode", |i| {
+    call::<M>(c, &entry::ENTER_INITIALIZATION_MODE, |i| {
         i.enter_initialization_mode()
     })
 }
 
 /// # Safety
-/// `c` as returned by `fmi2Instantiate`, or NULL.
+/// `c` is anything (only a live handle is acted on).
 pub unsafe fn exit_initialization_mode<M: Fmi2Model>(c: fmi2Component) -> fmi2Status {
-    call::<M>(c, "fmi2ExitInitializationMode", |i| {
+    call::<M>(c, &entry::EXIT_INITIALIZATION_MODE, |i| {
         i.exit_initialization_mode()
     })
 }
 
 /// # Safety
-/// `c` as returned by `fmi2Instantiate`, or NULL.
+/// `c` is anything (only a live handle is acted on).
 pub unsafe fn terminate<M: Fmi2Model>(c: fmi2Component) -> fmi2Status {
-    call::<M>(c, "fmi2Terminate", |i| i.terminate())
+    call::<M>(c, &entry::TERMINATE, |i| i.terminate())
 }
 
 /// # Safety
-/// `c` as returned by `fmi2Instantiate`, or NULL.
+/// `c` is anything (only a live handle is acted on).
 pub unsafe fn reset<M: Fmi2Model>(c: fmi2Component) -> fmi2Status {
-    call::<M>(c, "fmi2Reset", |i| i.reset())
+    call::<M>(c, &entry::RESET, |i| i.reset())
 }
+
+// --- values -------------------------------------------------------------------------------
 
 /// # Safety
 /// As `fmi2GetReal`.
@@ -322,11 +438,11 @@ pub unsafe fn get_real<M: Fmi2Model>(
     nvr: usize,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    const F: &str = "fmi2GetReal";
-    call::<M>(c, F, |inst| {
-        let vrs = in_slice(vr, nvr).ok_or_else(|| null_arg(F, "vr", nvr))?;
-        let out = out_slice(value, nvr).ok_or_else(|| null_arg(F, "value", nvr))?;
-        inst.get(F, Access::Real, vrs, |i, x| out[i] = x)
+    let e = &entry::GET_REAL;
+    call::<M>(c, e, |inst| {
+        let vrs = in_slice(vr, nvr).ok_or_else(|| null_arg(e.name, "vr", nvr))?;
+        let out = out_slice(value, nvr).ok_or_else(|| null_arg(e.name, "value", nvr))?;
+        inst.get(e.name, Access::Real, vrs, |i, x| out[i] = x)
     })
 }
 
@@ -338,45 +454,45 @@ pub unsafe fn get_integer<M: Fmi2Model>(
     nvr: usize,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    const F: &str = "fmi2GetInteger";
-    call::<M>(c, F, |inst| {
-        let vrs = in_slice(vr, nvr).ok_or_else(|| null_arg(F, "vr", nvr))?;
-        let out = out_slice(value, nvr).ok_or_else(|| null_arg(F, "value", nvr))?;
-        inst.get(F, Access::Integer, vrs, |i, x| out[i] = x as fmi2Integer)
+    let e = &entry::GET_INTEGER;
+    call::<M>(c, e, |inst| {
+        let vrs = in_slice(vr, nvr).ok_or_else(|| null_arg(e.name, "vr", nvr))?;
+        let out = out_slice(value, nvr).ok_or_else(|| null_arg(e.name, "value", nvr))?;
+        inst.get(e.name, Access::Integer, vrs, |i, x| {
+            out[i] = x as fmi2Integer
+        })
     })
 }
 
 /// # Safety
-/// As `fmi2GetBoolean`.
+/// As `fmi2GetBoolean`. These models have no Boolean variable: every reference is refused.
 pub unsafe fn get_boolean<M: Fmi2Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    const F: &str = "fmi2GetBoolean";
-    call::<M>(c, F, |inst| {
-        let vrs = in_slice(vr, nvr).ok_or_else(|| null_arg(F, "vr", nvr))?;
-        let out = out_slice(value, nvr).ok_or_else(|| null_arg(F, "value", nvr))?;
-        inst.get(F, Access::Boolean, vrs, |i, x| {
-            out[i] = fmi2Boolean::from(x != 0.0)
-        })
+    let e = &entry::GET_BOOLEAN;
+    call::<M>(c, e, |inst| {
+        let vrs = in_slice(vr, nvr).ok_or_else(|| null_arg(e.name, "vr", nvr))?;
+        let _ = out_slice(value, nvr).ok_or_else(|| null_arg(e.name, "value", nvr))?;
+        inst.get(e.name, Access::Boolean, vrs, |_, _| {})
     })
 }
 
 /// # Safety
-/// As `fmi2GetString`. These models have no String variable.
+/// As `fmi2GetString`. These models have no String variable: every reference is refused.
 pub unsafe fn get_string<M: Fmi2Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut fmi2String,
 ) -> fmi2Status {
-    const F: &str = "fmi2GetString";
-    call::<M>(c, F, |inst| {
-        let vrs = in_slice(vr, nvr).ok_or_else(|| null_arg(F, "vr", nvr))?;
-        let _ = out_slice(value, nvr).ok_or_else(|| null_arg(F, "value", nvr))?;
-        inst.get(F, Access::String, vrs, |_, _| {})
+    let e = &entry::GET_STRING;
+    call::<M>(c, e, |inst| {
+        let vrs = in_slice(vr, nvr).ok_or_else(|| null_arg(e.name, "vr", nvr))?;
+        let _ = out_slice(value, nvr).ok_or_else(|| null_arg(e.name, "value", nvr))?;
+        inst.get(e.name, Access::String, vrs, |_, _| {})
     })
 }
 
@@ -388,31 +504,12 @@ pub unsafe fn set_real<M: Fmi2Model>(
     nvr: usize,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    const F: &str = "fmi2SetReal";
-    call::<M>(c, F, |inst| {
-        let vrs = in_slice(vr, nvr).ok_or_else(|| null_arg(F, "vr", nvr))?;
-        let vals = in_slice(value, nvr).ok_or_else(|| null_arg(F, "value", nvr))?;
-        inst.set(F, Access::Real, vrs, vals)
+    let e = &entry::SET_REAL;
+    call::<M>(c, e, |inst| {
+        let vrs = in_slice(vr, nvr).ok_or_else(|| null_arg(e.name, "vr", nvr))?;
+        let vals = in_slice(value, nvr).ok_or_else(|| null_arg(e.name, "value", nvr))?;
+        inst.set(e.name, Access::Real, vrs, |i| vals[i])
     })
-}
-
-/// Converts integer-like values without allocating for the common small calls.
-fn with_f64s<T: Copy>(
-    vals: &[T],
-    conv: impl Fn(T) -> f64,
-    f: impl FnOnce(&[f64]) -> Result<Status, Failure>,
-) -> Result<Status, Failure> {
-    const SMALL: usize = 64;
-    if vals.len() <= SMALL {
-        let mut buf = [0.0; SMALL];
-        for (b, v) in buf.iter_mut().zip(vals) {
-            *b = conv(*v);
-        }
-        f(&buf[..vals.len()])
-    } else {
-        let v: Vec<f64> = vals.iter().map(|x| conv(*x)).collect();
-        f(&v)
-    }
 }
 
 /// # Safety
@@ -423,49 +520,49 @@ pub unsafe fn set_integer<M: Fmi2Model>(
     nvr: usize,
     value: *const fmi2Integer,
 ) -> fmi2Status {
-    const F: &str = "fmi2SetInteger";
-    call::<M>(c, F, |inst| {
-        let vrs = in_slice(vr, nvr).ok_or_else(|| null_arg(F, "vr", nvr))?;
-        let vals = in_slice(value, nvr).ok_or_else(|| null_arg(F, "value", nvr))?;
-        with_f64s(vals, f64::from, |v| inst.set(F, Access::Integer, vrs, v))
+    let e = &entry::SET_INTEGER;
+    call::<M>(c, e, |inst| {
+        let vrs = in_slice(vr, nvr).ok_or_else(|| null_arg(e.name, "vr", nvr))?;
+        let vals = in_slice(value, nvr).ok_or_else(|| null_arg(e.name, "value", nvr))?;
+        inst.set(e.name, Access::Integer, vrs, |i| f64::from(vals[i]))
     })
 }
 
 /// # Safety
-/// As `fmi2SetBoolean`.
+/// As `fmi2SetBoolean`. These models have no Boolean variable: every reference is refused.
 pub unsafe fn set_boolean<M: Fmi2Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const fmi2Boolean,
 ) -> fmi2Status {
-    const F: &str = "fmi2SetBoolean";
-    call::<M>(c, F, |inst| {
-        let vrs = in_slice(vr, nvr).ok_or_else(|| null_arg(F, "vr", nvr))?;
-        let vals = in_slice(value, nvr).ok_or_else(|| null_arg(F, "value", nvr))?;
-        with_f64s(
-            vals,
-            |b| f64::from(u8::from(b != 0)),
-            |v| inst.set(F, Access::Boolean, vrs, v),
-        )
+    let e = &entry::SET_BOOLEAN;
+    call::<M>(c, e, |inst| {
+        let vrs = in_slice(vr, nvr).ok_or_else(|| null_arg(e.name, "vr", nvr))?;
+        let vals = in_slice(value, nvr).ok_or_else(|| null_arg(e.name, "value", nvr))?;
+        inst.set(e.name, Access::Boolean, vrs, |i| {
+            f64::from(u8::from(vals[i] != 0))
+        })
     })
 }
 
 /// # Safety
-/// As `fmi2SetString`. These models have no String variable.
+/// As `fmi2SetString`. These models have no String variable: every reference is refused.
 pub unsafe fn set_string<M: Fmi2Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const fmi2String,
 ) -> fmi2Status {
-    const F: &str = "fmi2SetString";
-    call::<M>(c, F, |inst| {
-        let vrs = in_slice(vr, nvr).ok_or_else(|| null_arg(F, "vr", nvr))?;
-        let _ = in_slice(value, nvr).ok_or_else(|| null_arg(F, "value", nvr))?;
-        inst.set(F, Access::String, vrs, &[])
+    let e = &entry::SET_STRING;
+    call::<M>(c, e, |inst| {
+        let vrs = in_slice(vr, nvr).ok_or_else(|| null_arg(e.name, "vr", nvr))?;
+        let _ = in_slice(value, nvr).ok_or_else(|| null_arg(e.name, "value", nvr))?;
+        inst.set(e.name, Access::String, vrs, |_| 0.0)
     })
 }
+
+// --- stepping and status ------------------------------------------------------------------
 
 /// # Safety
 /// As `fmi2DoStep`.
@@ -475,7 +572,7 @@ pub unsafe fn do_step<M: Fmi2Model>(
     h: fmi2Real,
     _no_set_state_prior: fmi2Boolean,
 ) -> fmi2Status {
-    call::<M>(c, "fmi2DoStep", |inst| {
+    call::<M>(c, &entry::DO_STEP, |inst| {
         if inst.logger.tracing() {
             inst.logger.log(
                 Status::Ok,
@@ -488,14 +585,10 @@ pub unsafe fn do_step<M: Fmi2Model>(
 }
 
 /// # Safety
-/// `c` as returned by `fmi2Instantiate`, or NULL.
+/// `c` is anything (only a live handle is acted on).
 pub unsafe fn cancel_step<M: Fmi2Model>(c: fmi2Component) -> fmi2Status {
-    call::<M>(c, "fmi2CancelStep", |_| {
-        Err(Failure::error(
-            "fmi2CancelStep: illegal call sequence: no step is pending; this FMU steps \
-             synchronously (canRunAsynchronuously = false)",
-        ))
-    })
+    // Allowed in no state: this FMU steps synchronously, so no step is ever pending.
+    call::<M>(c, &entry::CANCEL_STEP, |_| Ok(Status::Ok))
 }
 
 /// # Safety
@@ -505,7 +598,7 @@ pub unsafe fn get_status<M: Fmi2Model>(
     kind: fmi2StatusKind,
     value: *mut fmi2Status,
 ) -> fmi2Status {
-    status_query::<M, _>(c, "fmi2GetStatus", kind, value, |_| None)
+    status_query::<M, _>(c, &entry::GET_STATUS, kind, value, |_| None)
 }
 
 /// # Safety
@@ -515,7 +608,7 @@ pub unsafe fn get_real_status<M: Fmi2Model>(
     kind: fmi2StatusKind,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    status_query::<M, _>(c, "fmi2GetRealStatus", kind, value, |inst| {
+    status_query::<M, _>(c, &entry::GET_REAL_STATUS, kind, value, |inst| {
         (kind == fmi2StatusKind_fmi2LastSuccessfulTime)
             .then(|| inst.state.last_successful_time.seconds())
     })
@@ -528,7 +621,7 @@ pub unsafe fn get_integer_status<M: Fmi2Model>(
     kind: fmi2StatusKind,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    status_query::<M, _>(c, "fmi2GetIntegerStatus", kind, value, |_| None)
+    status_query::<M, _>(c, &entry::GET_INTEGER_STATUS, kind, value, |_| None)
 }
 
 /// # Safety
@@ -538,7 +631,7 @@ pub unsafe fn get_boolean_status<M: Fmi2Model>(
     kind: fmi2StatusKind,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    status_query::<M, _>(c, "fmi2GetBooleanStatus", kind, value, |inst| {
+    status_query::<M, _>(c, &entry::GET_BOOLEAN_STATUS, kind, value, |inst| {
         (kind == fmi2StatusKind_fmi2Terminated).then(|| fmi2Boolean::from(inst.state.terminated))
     })
 }
@@ -550,20 +643,25 @@ pub unsafe fn get_string_status<M: Fmi2Model>(
     kind: fmi2StatusKind,
     value: *mut fmi2String,
 ) -> fmi2Status {
-    status_query::<M, _>(c, "fmi2GetStringStatus", kind, value, |_| None)
+    status_query::<M, _>(c, &entry::GET_STRING_STATUS, kind, value, |_| None)
 }
 
 unsafe fn status_query<M: Fmi2Model, T>(
     c: fmi2Component,
-    function: &'static str,
+    e: &Entry,
     kind: fmi2StatusKind,
     value: *mut T,
     answer: impl FnOnce(&Instance<M>) -> Option<T>,
 ) -> fmi2Status {
-    call::<M>(c, function, |inst| {
-        inst.check_state(function, allowed::STATUS)?;
+    call::<M>(c, e, |inst| {
+        if kind > fmi2StatusKind_fmi2Terminated {
+            return Err(Failure::error(format!(
+                "{}: status kind {kind} is not an fmi2StatusKind (0 .. 3)",
+                e.name
+            )));
+        }
         if value.is_null() {
-            return Err(Failure::error(format!("{function}: value is NULL")));
+            return Err(Failure::error(format!("{}: value is NULL", e.name)));
         }
         match answer(inst) {
             Some(v) => {
@@ -575,7 +673,8 @@ unsafe fn status_query<M: Fmi2Model, T>(
                     Status::Discard,
                     CAT_EVENTS,
                     &format!(
-                        "{function}: status kind {kind} is not available (no asynchronous step)"
+                        "{}: status kind {kind} is not available (no asynchronous step)",
+                        e.name
                     ),
                 );
                 Ok(Status::Discard)
@@ -584,24 +683,58 @@ unsafe fn status_query<M: Fmi2Model, T>(
     })
 }
 
+// --- FMU states ---------------------------------------------------------------------------
+
+/// The snapshot behind a live FMU-state handle of this model, if it is one.
+unsafe fn snapshot<'a, M: Fmi2Model>(s: fmi2FMUstate) -> Option<&'a mut Snapshot<M>> {
+    handles::resolve(snapshots::<M>(), s).map(|p| &mut *(p as *mut Snapshot<M>))
+}
+
+/// Registers a new snapshot made by `inst` and returns its handle.
+unsafe fn adopt<M: Fmi2Model>(
+    inst: &mut Instance<M>,
+    handle_of_inst: usize,
+    state: InstanceState<M>,
+    function: &str,
+) -> Result<fmi2FMUstate, Failure> {
+    let p = Box::into_raw(Box::new(Snapshot {
+        creator: handle_of_inst,
+        state,
+    }));
+    match handles::register(snapshots::<M>(), p as *mut ()) {
+        Some(h) => {
+            inst.snapshots.push(h as usize);
+            Ok(h)
+        }
+        None => {
+            drop(Box::from_raw(p));
+            Err(Failure::error(format!(
+                "{function}: too many live FMU states in this process (at most {}); free some \
+                 with fmi2FreeFMUstate",
+                handles::CAPACITY
+            )))
+        }
+    }
+}
+
 /// # Safety
-/// As `fmi2GetFMUstate`: `*s` is NULL (a new snapshot is made) or a snapshot of this FMU.
+/// As `fmi2GetFMUstate`: `*s` is NULL (a new state is made) or a state of this FMU (it is
+/// overwritten, reusing its memory).
 pub unsafe fn get_fmu_state<M: Fmi2Model>(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
-    const F: &str = "fmi2GetFMUstate";
-    call::<M>(c, F, |inst| {
-        inst.check_state(F, allowed::ANY)?;
+    let e = &entry::GET_FMU_STATE;
+    call::<M>(c, e, |inst| {
         if s.is_null() {
-            return Err(Failure::error(format!("{F}: FMUstate is NULL")));
+            return Err(Failure::error(format!("{}: FMUstate is NULL", e.name)));
         }
         if (*s).is_null() {
-            let snap = Box::new(Snapshot {
-                magic: model_magic::<M>(SNAPSHOT_MAGIC),
-                state: inst.snapshot().clone(),
-            });
-            *s = Box::into_raw(snap) as fmi2FMUstate;
+            let copy = inst.snapshot().clone();
+            *s = adopt(inst, c as usize, copy, e.name)?;
         } else {
             let snap = snapshot::<M>(*s).ok_or_else(|| {
-                Failure::error(format!("{F}: *FMUstate is not a state of this FMU"))
+                Failure::error(format!(
+                    "{}: *FMUstate is neither NULL nor a live state of this FMU",
+                    e.name
+                ))
             })?;
             snap.state.clone_from(inst.snapshot());
         }
@@ -609,22 +742,16 @@ pub unsafe fn get_fmu_state<M: Fmi2Model>(c: fmi2Component, s: *mut fmi2FMUstate
     })
 }
 
-unsafe fn snapshot<'a, M: Fmi2Model>(s: fmi2FMUstate) -> Option<&'a mut Snapshot<M>> {
-    if s.is_null() {
-        return None;
-    }
-    let p = s as *mut Snapshot<M>;
-    ((*p).magic == model_magic::<M>(SNAPSHOT_MAGIC)).then(|| &mut *p)
-}
-
 /// # Safety
 /// As `fmi2SetFMUstate`.
 pub unsafe fn set_fmu_state<M: Fmi2Model>(c: fmi2Component, s: fmi2FMUstate) -> fmi2Status {
-    const F: &str = "fmi2SetFMUstate";
-    call::<M>(c, F, |inst| {
-        inst.check_state(F, allowed::ANY)?;
+    let e = &entry::SET_FMU_STATE;
+    call::<M>(c, e, |inst| {
         let snap = snapshot::<M>(s).ok_or_else(|| {
-            Failure::error(format!("{F}: FMUstate is NULL or not a state of this FMU"))
+            Failure::error(format!(
+                "{}: FMUstate is NULL, freed, or not a state of this FMU",
+                e.name
+            ))
         })?;
         inst.restore(&snap.state)
     })
@@ -633,30 +760,31 @@ pub unsafe fn set_fmu_state<M: Fmi2Model>(c: fmi2Component, s: fmi2FMUstate) -> 
 /// # Safety
 /// As `fmi2FreeFMUstate`; a NULL `s` or `*s` is accepted.
 pub unsafe fn free_fmu_state<M: Fmi2Model>(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
-    const F: &str = "fmi2FreeFMUstate";
-    call::<M>(c, F, |_| {
+    let e = &entry::FREE_FMU_STATE;
+    call::<M>(c, e, |inst| {
         if s.is_null() || (*s).is_null() {
             return Ok(Status::Ok);
         }
-        let snap = snapshot::<M>(*s)
-            .ok_or_else(|| Failure::error(format!("{F}: *FMUstate is not a state of this FMU")))?;
-        snap.magic = 0;
-        drop(Box::from_raw(snap as *mut Snapshot<M>));
+        let p = handles::release(snapshots::<M>(), *s).ok_or_else(|| {
+            Failure::error(format!(
+                "{}: *FMUstate is not a live state of this FMU (freed already, or never one)",
+                e.name
+            ))
+        })?;
+        let snap = Box::from_raw(p as *mut Snapshot<M>);
+        let handle = *s as usize;
+        if snap.creator == c as usize {
+            inst.snapshots.retain(|&h| h != handle);
+        } else if let Some(creator) = handles::resolve(instances::<M>(), snap.creator as *const _) {
+            // SAFETY: a live instance other than `inst`, so no second borrow of it.
+            (*(creator as *mut Instance<M>))
+                .snapshots
+                .retain(|&h| h != handle);
+        }
+        drop(snap);
         *s = std::ptr::null_mut();
         Ok(Status::Ok)
     })
-}
-
-fn serialized<M: Fmi2Model>(
-    inst: &Instance<M>,
-    s: fmi2FMUstate,
-    f: &str,
-) -> Result<Vec<u8>, Failure> {
-    // SAFETY: the handle is checked by its magic before use.
-    let snap = unsafe { snapshot::<M>(s) }.ok_or_else(|| {
-        Failure::error(format!("{f}: FMUstate is NULL or not a state of this FMU"))
-    })?;
-    state::serialize(&snap.state, &inst.guid).map_err(|e| Failure::error(format!("{f}: {e}")))
 }
 
 /// # Safety
@@ -666,13 +794,19 @@ pub unsafe fn serialized_fmu_state_size<M: Fmi2Model>(
     s: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    const F: &str = "fmi2SerializedFMUstateSize";
-    call::<M>(c, F, |inst| {
-        inst.check_state(F, allowed::ANY)?;
+    let e = &entry::SERIALIZED_FMU_STATE_SIZE;
+    call::<M>(c, e, |inst| {
+        let snap = snapshot::<M>(s).ok_or_else(|| {
+            Failure::error(format!(
+                "{}: FMUstate is NULL, freed, or not a state of this FMU",
+                e.name
+            ))
+        })?;
         if size.is_null() {
-            return Err(Failure::error(format!("{F}: size is NULL")));
+            return Err(Failure::error(format!("{}: size is NULL", e.name)));
         }
-        *size = serialized(inst, s, F)?.len();
+        *size = state::serialized_size(&snap.state, &inst.guid)
+            .map_err(|m| Failure::error(format!("{}: {m}", e.name)))?;
         Ok(Status::Ok)
     })
 }
@@ -686,55 +820,50 @@ pub unsafe fn serialize_fmu_state<M: Fmi2Model>(
     bytes: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    const F: &str = "fmi2SerializeFMUstate";
-    call::<M>(c, F, |inst| {
-        inst.check_state(F, allowed::ANY)?;
-        let data = serialized(inst, s, F)?;
-        if data.len() != size {
-            return Err(Failure::error(format!(
-                "{F}: size = {size}, but the state takes {} bytes (fmi2SerializedFMUstateSize)",
-                data.len()
-            )));
-        }
+    let e = &entry::SERIALIZE_FMU_STATE;
+    call::<M>(c, e, |inst| {
+        let snap = snapshot::<M>(s).ok_or_else(|| {
+            Failure::error(format!(
+                "{}: FMUstate is NULL, freed, or not a state of this FMU",
+                e.name
+            ))
+        })?;
         let out = out_slice(bytes as *mut u8, size)
-            .ok_or_else(|| Failure::error(format!("{F}: serializedState is NULL")))?;
-        out.copy_from_slice(&data);
+            .ok_or_else(|| Failure::error(format!("{}: serializedState is NULL", e.name)))?;
+        state::serialize_into(&snap.state, &inst.guid, out)
+            .map_err(|m| Failure::error(format!("{}: {m}", e.name)))?;
         Ok(Status::Ok)
     })
 }
 
 /// # Safety
-/// As `fmi2DeSerializeFMUstate`: a new snapshot is allocated into `*s`.
+/// As `fmi2DeSerializeFMUstate`: a new state is made into `*s`. The bytes are judged as
+/// strictly as the calls that could have produced them (see [`Instance::validate`]).
 pub unsafe fn deserialize_fmu_state<M: Fmi2Model>(
     c: fmi2Component,
     bytes: *const fmi2Byte,
     size: usize,
     s: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    const F: &str = "fmi2DeSerializeFMUstate";
-    call::<M>(c, F, |inst| {
-        inst.check_state(F, allowed::ANY)?;
+    let e = &entry::DESERIALIZE_FMU_STATE;
+    call::<M>(c, e, |inst| {
         if s.is_null() {
-            return Err(Failure::error(format!("{F}: FMUstate is NULL")));
+            return Err(Failure::error(format!("{}: FMUstate is NULL", e.name)));
         }
         let data = in_slice(bytes as *const u8, size)
-            .ok_or_else(|| Failure::error(format!("{F}: serializedState is NULL")))?;
-        let st: InstanceState<M> = state::deserialize(data, &inst.guid)
-            .map_err(|e| Failure::error(format!("{F}: {e}")))?;
-        if st.values.len() != inst.table.len() {
-            return Err(Failure::error(format!(
-                "{F}: the state holds {} values, this FMU has {} variables",
-                st.values.len(),
-                inst.table.len()
-            )));
-        }
-        *s = Box::into_raw(Box::new(Snapshot {
-            magic: model_magic::<M>(SNAPSHOT_MAGIC),
-            state: st,
-        })) as fmi2FMUstate;
+            .ok_or_else(|| Failure::error(format!("{}: serializedState is NULL", e.name)))?;
+        let mut st: InstanceState<M> = state::deserialize(data, &inst.guid)
+            .map_err(|m| Failure::error(format!("{}: {m}", e.name)))?;
+        inst.validate(&st)
+            .map_err(|m| Failure::error(format!("{}: the state is refused: {m}", e.name)))?;
+        // Outputs are recomputed from the state, never taken from the bytes.
+        st.outputs_stale = true;
+        *s = adopt(inst, c as usize, st, e.name)?;
         Ok(Status::Ok)
     })
 }
+
+// --- unsupported capabilities -------------------------------------------------------------
 
 fn unsupported(function: &str, why: &str) -> Result<Status, Failure> {
     Err(Failure::error(format!("{function}: not supported: {why}")))
@@ -743,9 +872,10 @@ fn unsupported(function: &str, why: &str) -> Result<Status, Failure> {
 /// # Safety
 /// As `fmi2GetDirectionalDerivative` (unsupported).
 pub unsafe fn get_directional_derivative<M: Fmi2Model>(c: fmi2Component) -> fmi2Status {
-    call::<M>(c, "fmi2GetDirectionalDerivative", |_| {
+    let e = &entry::GET_DIRECTIONAL_DERIVATIVE;
+    call::<M>(c, e, |_| {
         unsupported(
-            "fmi2GetDirectionalDerivative",
+            e.name,
             "this FMU provides no directional derivatives (providesDirectionalDerivative = false)",
         )
     })
@@ -754,9 +884,10 @@ pub unsafe fn get_directional_derivative<M: Fmi2Model>(c: fmi2Component) -> fmi2
 /// # Safety
 /// As `fmi2SetRealInputDerivatives` (unsupported).
 pub unsafe fn set_real_input_derivatives<M: Fmi2Model>(c: fmi2Component) -> fmi2Status {
-    call::<M>(c, "fmi2SetRealInputDerivatives", |_| {
+    let e = &entry::SET_REAL_INPUT_DERIVATIVES;
+    call::<M>(c, e, |_| {
         unsupported(
-            "fmi2SetRealInputDerivatives",
+            e.name,
             "inputs are held over a step (canInterpolateInputs = false)",
         )
     })
@@ -765,9 +896,10 @@ pub unsafe fn set_real_input_derivatives<M: Fmi2Model>(c: fmi2Component) -> fmi2
 /// # Safety
 /// As `fmi2GetRealOutputDerivatives` (unsupported).
 pub unsafe fn get_real_output_derivatives<M: Fmi2Model>(c: fmi2Component) -> fmi2Status {
-    call::<M>(c, "fmi2GetRealOutputDerivatives", |_| {
+    let e = &entry::GET_REAL_OUTPUT_DERIVATIVES;
+    call::<M>(c, e, |_| {
         unsupported(
-            "fmi2GetRealOutputDerivatives",
+            e.name,
             "this FMU provides no output derivatives (maxOutputDerivativeOrder = 0)",
         )
     })

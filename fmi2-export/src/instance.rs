@@ -1,13 +1,13 @@
-//! One FMU instance in safe Rust: the calling-sequence state machine, value checks, time
-//! keeping and the model behind them. The C entry points (`ffi`) only check pointers, catch
-//! panics and translate; every rule of the standard lives here, where unit tests reach it.
+//! One FMU instance in safe Rust: value checks, time keeping, FMU-state validation and the
+//! model behind them. The C entry points (`ffi`) resolve handles, check the calling-sequence
+//! state first (one mask per entry point), then the pointers, catch panics and translate.
 
 use serde::{Deserialize, Serialize};
 
 use crate::logging::{Logger, Status, CAT_DISCARD, CAT_EVENTS};
 use crate::model::{Fmi2Model, Point, StepError, Values};
 use crate::model_description;
-use crate::time::{communication_point_tolerance, Step, Time};
+use crate::time::{communication_point_tolerance, Step, Time, TICKS_PER_SECOND};
 use crate::variables::{Access, Causality, TableBuilder, VariableTable};
 
 /// The states of the FMI 2.0 co-simulation calling sequence.
@@ -82,16 +82,19 @@ impl Failure {
 pub type CallResult = Result<Status, Failure>;
 
 /// Everything of an instance that `fmi2GetFMUstate` captures and `fmi2SetFMUstate` restores.
-#[derive(Clone, Debug, Serialize, Deserialize)]
+#[derive(Debug, Serialize, Deserialize)]
 #[serde(bound = "M: Fmi2Model")]
 pub struct InstanceState<M: Fmi2Model> {
     pub fsm: FsmState,
     pub time: Time,
     pub start_time: Time,
     pub stop_time: Option<Time>,
+    /// The part of the requested step sizes below one tick not yet applied, in ticks
+    /// (|r| <= 1/2): a master stepping by 1/300 s lands within half a tick of k/300 s forever.
+    pub tick_remainder: f64,
     pub values: Values,
     pub model: Option<M>,
-    /// An input was set since the last step (or since initialization): a new sample.
+    /// An input was set since the last step (or since initialization).
     pub inputs_set: bool,
     /// The outputs in `values` are not those of the current point and must be recalculated.
     pub outputs_stale: bool,
@@ -99,13 +102,46 @@ pub struct InstanceState<M: Fmi2Model> {
     pub terminated: bool,
 }
 
-/// Identifies a live instance behind an `fmi2Component` (and not a freed or foreign pointer).
+impl<M: Fmi2Model> Clone for InstanceState<M> {
+    fn clone(&self) -> Self {
+        InstanceState {
+            fsm: self.fsm,
+            time: self.time,
+            start_time: self.start_time,
+            stop_time: self.stop_time,
+            tick_remainder: self.tick_remainder,
+            values: self.values.clone(),
+            model: self.model.clone(),
+            inputs_set: self.inputs_set,
+            outputs_stale: self.outputs_stale,
+            last_successful_time: self.last_successful_time,
+            terminated: self.terminated,
+        }
+    }
+
+    /// Reuses the buffers already held (the values, and the model's own through its
+    /// `clone_from`), so restoring a state into an instance of the same FMU allocates nothing.
+    fn clone_from(&mut self, source: &Self) {
+        self.fsm = source.fsm;
+        self.time = source.time;
+        self.start_time = source.start_time;
+        self.stop_time = source.stop_time;
+        self.tick_remainder = source.tick_remainder;
+        self.values.clone_from(&source.values);
+        self.model.clone_from(&source.model);
+        self.inputs_set = source.inputs_set;
+        self.outputs_stale = source.outputs_stale;
+        self.last_successful_time = source.last_successful_time;
+        self.terminated = source.terminated;
+    }
+}
+
+/// Identifies this model's instances in the handle registry.
 pub const INSTANCE_MAGIC: u64 = 0x464d_4932_494e_5354; // "FMI2INST"
 
 /// `base` mixed with the model identifier. Every FMU built on this layer shares the layer's
 /// code, so a tag common to all of them would let an object of another such FMU loaded in the
-/// same process (a master of the coupled system loads three) pass the check and be read with
-/// the wrong layout. Never 0, the value a freed object is marked with.
+/// same process (a master of the coupled system loads three) be taken for one of ours.
 pub fn model_magic<M: Fmi2Model>(base: u64) -> u64 {
     let mut h = base;
     for b in M::info().model_identifier.bytes() {
@@ -115,38 +151,59 @@ pub fn model_magic<M: Fmi2Model>(base: u64) -> u64 {
     h | 1
 }
 
-#[repr(C)]
-pub struct Instance<M: Fmi2Model> {
-    /// First field, so a pointer can be checked before anything else is read.
-    pub magic: u64,
-    pub logger: Logger,
+/// The model's variable table, its handles and its GUID, as the model description writes them.
+pub struct Interface<M: Fmi2Model> {
     pub table: VariableTable,
     pub vars: M::Vars,
     pub guid: String,
-    pub state: InstanceState<M>,
 }
 
-impl<M: Fmi2Model> Instance<M> {
-    /// The model's table and GUID, as the model description writes them.
-    pub fn interface() -> (VariableTable, M::Vars, String) {
+impl<M: Fmi2Model> Interface<M> {
+    pub fn new() -> Self {
         let mut b = TableBuilder::new();
         let vars = M::declare(&mut b);
         let table = b.finish();
         let guid = model_description::guid(&M::info(), &table)
             .unwrap_or_else(|e| format!("invalid model description: {e}"));
-        (table, vars, guid)
+        Interface { table, vars, guid }
+    }
+}
+
+impl<M: Fmi2Model> Default for Interface<M> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+pub struct Instance<M: Fmi2Model> {
+    pub logger: Logger,
+    pub table: VariableTable,
+    pub vars: M::Vars,
+    pub guid: String,
+    pub state: InstanceState<M>,
+    /// Where a set's values are judged together before any is written (kept, so a set
+    /// allocates nothing).
+    tentative: Values,
+    /// Handles of the FMU states this instance made; freed with it.
+    pub snapshots: Vec<usize>,
+}
+
+impl<M: Fmi2Model> Instance<M> {
+    pub fn new(logger: Logger) -> Self {
+        Self::from_interface(logger, Interface::new())
     }
 
-    pub fn new(logger: Logger) -> Self {
-        let (table, vars, guid) = Self::interface();
+    pub fn from_interface(logger: Logger, interface: Interface<M>) -> Self {
+        let Interface { table, vars, guid } = interface;
         let state = Self::initial_state(&table);
         Instance {
-            magic: model_magic::<M>(INSTANCE_MAGIC),
             logger,
+            tentative: state.values.clone(),
             table,
             vars,
             guid,
             state,
+            snapshots: Vec::new(),
         }
     }
 
@@ -157,6 +214,7 @@ impl<M: Fmi2Model> Instance<M> {
             time: Time::ZERO,
             start_time: Time::ZERO,
             stop_time: None,
+            tick_remainder: 0.0,
             values: Values::new(table.start_values()),
             model: None,
             inputs_set: false,
@@ -166,7 +224,8 @@ impl<M: Fmi2Model> Instance<M> {
         }
     }
 
-    /// Refuses a call in a state the standard does not allow it in.
+    /// Refuses a call in a state the standard does not allow it in. The C layer calls it
+    /// first, for every entry point, before it looks at any other argument.
     pub fn check_state(&self, function: &str, mask: allowed::Mask) -> Result<(), Failure> {
         if allowed::contains(mask, self.state.fsm) {
             Ok(())
@@ -185,10 +244,10 @@ impl<M: Fmi2Model> Instance<M> {
     }
 
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> CallResult {
-        self.check_state("fmi2SetupExperiment", allowed::SETUP)?;
         let t0 = Time::from_seconds(start).ok_or_else(|| {
             Failure::error(format!(
-                "fmi2SetupExperiment: startTime = {start} is not a usable time"
+                "fmi2SetupExperiment: startTime = {start} is not a usable time (finite, |t| <= {} s)",
+                Time::MAX_SECONDS
             ))
         })?;
         let stop = match stop {
@@ -196,7 +255,8 @@ impl<M: Fmi2Model> Instance<M> {
             Some(s) => {
                 let ts = Time::from_seconds(s).ok_or_else(|| {
                     Failure::error(format!(
-                        "fmi2SetupExperiment: stopTime = {s} is not a usable time"
+                        "fmi2SetupExperiment: stopTime = {s} is not a usable time (finite, |t| <= {} s)",
+                        Time::MAX_SECONDS
                     ))
                 })?;
                 if ts < t0 {
@@ -211,11 +271,11 @@ impl<M: Fmi2Model> Instance<M> {
         self.state.time = t0;
         self.state.last_successful_time = t0;
         self.state.stop_time = stop;
+        self.state.tick_remainder = 0.0;
         Ok(Status::Ok)
     }
 
     pub fn enter_initialization_mode(&mut self) -> CallResult {
-        self.check_state("fmi2EnterInitializationMode", allowed::SETUP)?;
         self.state.fsm = FsmState::InitializationMode;
         self.state.model = None;
         self.state.outputs_stale = true;
@@ -234,7 +294,6 @@ impl<M: Fmi2Model> Instance<M> {
     }
 
     pub fn exit_initialization_mode(&mut self) -> CallResult {
-        self.check_state("fmi2ExitInitializationMode", allowed::EXIT_INIT)?;
         self.ensure_model("fmi2ExitInitializationMode")?;
         self.state.fsm = FsmState::StepComplete;
         // The values present at the start are the first sample, however they were set.
@@ -249,14 +308,15 @@ impl<M: Fmi2Model> Instance<M> {
     }
 
     pub fn terminate(&mut self) -> CallResult {
-        self.check_state("fmi2Terminate", allowed::TERMINATE)?;
         self.state.fsm = FsmState::Terminated;
         Ok(Status::Ok)
     }
 
+    /// Back to the state after `fmi2Instantiate`: start values, and the debug logging asked
+    /// for there.
     pub fn reset(&mut self) -> CallResult {
-        self.check_state("fmi2Reset", allowed::ANY)?;
         self.state = Self::initial_state(&self.table);
+        self.logger.restore_initial_setting();
         self.logger
             .log(Status::Ok, CAT_EVENTS, "reset to the start values");
         Ok(Status::Ok)
@@ -282,7 +342,7 @@ impl<M: Fmi2Model> Instance<M> {
         Ok(())
     }
 
-    /// Checks the value references of a get or set; returns their indices.
+    /// Checks the value references of a get or set against the table and the type.
     fn check_vrs(&self, function: &str, vrs: &[u32], access: Access) -> Result<(), Failure> {
         for &vr in vrs {
             match self.table.get(vr) {
@@ -307,7 +367,8 @@ impl<M: Fmi2Model> Instance<M> {
         Ok(())
     }
 
-    /// Reads values of one type into `out` (as f64; the caller converts).
+    /// Reads values of one type into `out` (as f64; the caller converts). A value that is not
+    /// finite is never handed out: the call fails naming the variable, and writes nothing.
     pub fn get(
         &mut self,
         function: &str,
@@ -315,9 +376,20 @@ impl<M: Fmi2Model> Instance<M> {
         vrs: &[u32],
         mut out: impl FnMut(usize, f64),
     ) -> CallResult {
-        self.check_state(function, allowed::GET)?;
         self.check_vrs(function, vrs, access)?;
         self.refresh_outputs(function)?;
+        if let Some(&vr) = vrs
+            .iter()
+            .find(|&&vr| !self.state.values.0[vr as usize].is_finite())
+        {
+            return Err(Failure::error(format!(
+                "{function}: {} = {} at t = {}: the model cannot give a finite value here \
+                 (an input or the state is out of the range it can handle)",
+                self.table.variables[vr as usize].name,
+                self.state.values.0[vr as usize],
+                self.state.time.seconds()
+            )));
+        }
         for (i, &vr) in vrs.iter().enumerate() {
             out(i, self.state.values.0[vr as usize]);
         }
@@ -325,11 +397,18 @@ impl<M: Fmi2Model> Instance<M> {
     }
 
     /// Sets values of one type, all or none: every value is checked before any is written.
-    pub fn set(&mut self, function: &str, access: Access, vrs: &[u32], vals: &[f64]) -> CallResult {
-        self.check_state(function, allowed::SET)?;
+    /// `value(i)` is the i-th value as an f64.
+    pub fn set(
+        &mut self,
+        function: &str,
+        access: Access,
+        vrs: &[u32],
+        value: impl Fn(usize) -> f64,
+    ) -> CallResult {
         self.check_vrs(function, vrs, access)?;
         let after_init = self.state.fsm == FsmState::StepComplete;
-        for (&vr, &x) in vrs.iter().zip(vals) {
+        let mut touches_parameter = false;
+        for (i, &vr) in vrs.iter().enumerate() {
             let v = &self.table.variables[vr as usize];
             let ok = if after_init {
                 v.settable_after_init()
@@ -350,24 +429,24 @@ impl<M: Fmi2Model> Instance<M> {
                 )));
             }
             self.table
-                .check_value(v, x)
+                .check_value(v, value(i))
                 .map_err(|e| Failure::error(format!("{function}: {e}")))?;
+            touches_parameter |= v.causality == Causality::Parameter;
         }
         // Parameters may constrain each other (k3 > -1/T_a): the model judges the values as
         // they would stand after this call, before any is written.
-        if vrs
-            .iter()
-            .any(|&vr| self.table.variables[vr as usize].causality == Causality::Parameter)
-        {
-            let mut tentative = self.state.values.clone();
-            for (&vr, &x) in vrs.iter().zip(vals) {
-                tentative.0[vr as usize] = x;
+        if touches_parameter {
+            self.tentative.clone_from(&self.state.values);
+            for (i, &vr) in vrs.iter().enumerate() {
+                self.tentative.0[vr as usize] = value(i);
             }
-            M::check_parameters(&self.vars, &tentative).map_err(|e| {
+            M::check_parameters(&self.vars, &self.tentative).map_err(|e| {
                 let set: Vec<String> = vrs
                     .iter()
-                    .zip(vals)
-                    .map(|(&vr, x)| format!("{} = {x}", self.table.variables[vr as usize].name))
+                    .enumerate()
+                    .map(|(i, &vr)| {
+                        format!("{} = {}", self.table.variables[vr as usize].name, value(i))
+                    })
                     .collect();
                 Failure::error(format!(
                     "{function}: {e} (refused: this call sets {})",
@@ -375,10 +454,9 @@ impl<M: Fmi2Model> Instance<M> {
                 ))
             })?;
         }
-        for (&vr, &x) in vrs.iter().zip(vals) {
-            let v = &self.table.variables[vr as usize];
-            self.state.values.0[vr as usize] = x;
-            match v.causality {
+        for (i, &vr) in vrs.iter().enumerate() {
+            self.state.values.0[vr as usize] = value(i);
+            match self.table.variables[vr as usize].causality {
                 Causality::Input => self.state.inputs_set = true,
                 // A parameter changed before the end of initialization: rebuild the model.
                 _ if !after_init => self.state.model = None,
@@ -392,7 +470,6 @@ impl<M: Fmi2Model> Instance<M> {
     }
 
     pub fn do_step(&mut self, t: f64, h: f64) -> CallResult {
-        self.check_state("fmi2DoStep", allowed::DO_STEP)?;
         if !t.is_finite() {
             return Err(Failure::error(format!(
                 "fmi2DoStep: currentCommunicationPoint = {t} is not finite"
@@ -410,30 +487,48 @@ impl<M: Fmi2Model> Instance<M> {
                  communication point {now} (the FMU's time)"
             )));
         }
-        let end = Time::from_seconds(now + h)
-            .filter(|e| *e > self.state.time)
+        // The step is added in ticks to the FMU's own time, never through t + h in floating
+        // point, so no rounding of the master's sum can move the FMU's clock.
+        let exact = h * TICKS_PER_SECOND as f64 + self.state.tick_remainder;
+        let ticks = exact.round();
+        if ticks < 1.0 {
+            // Shorter than the tick resolution (a master's float sum reaching the stop time
+            // 2.6e-11 s early asks for such a step): it lands on the FMU's own time.
+            if self.logger.is_on(CAT_EVENTS) {
+                self.logger.log(
+                    Status::Ok,
+                    CAT_EVENTS,
+                    &format!(
+                        "fmi2DoStep: h = {h} s is below the time resolution (1 ns); the step \
+                         lands on the FMU's own time t = {now}"
+                    ),
+                );
+            }
+            return Ok(Status::Ok);
+        }
+        let end = Time::from_ticks(self.state.time.ticks().saturating_add(ticks as i64))
             .ok_or_else(|| {
                 Failure::error(format!(
-                    "fmi2DoStep: communicationStepSize = {h} is below the time resolution (1 ns) \
-                     or too large"
+                    "fmi2DoStep: the step from t = {now} by h = {h} ends beyond the largest \
+                     time this FMU represents ({} s)",
+                    Time::MAX_SECONDS
                 ))
             })?;
-        // Resynchronise with the master's own sum t + h where it differs only by rounding, so a
-        // master that steps by 1/3 s does not drift away from us one rounding at a time.
-        let end = match Time::from_seconds(t + h) {
-            Some(e) if e > self.state.time && (e.0 - end.0).abs() <= 1 => e,
+        let end = match self.state.stop_time {
+            Some(stop) if end > stop => {
+                let tol = communication_point_tolerance(stop.seconds());
+                if end.seconds() - stop.seconds() > tol {
+                    return Err(Failure::error(format!(
+                        "fmi2DoStep: the step from t = {t} by h = {h} ends past the stop time {} \
+                         given to fmi2SetupExperiment",
+                        stop.seconds()
+                    )));
+                }
+                // Within rounding of the stop time: land on it.
+                stop
+            }
             _ => end,
         };
-        if let Some(stop) = self.state.stop_time {
-            let tol = communication_point_tolerance(stop.seconds());
-            if end.seconds() > stop.seconds() + tol {
-                return Err(Failure::error(format!(
-                    "fmi2DoStep: the step from t = {t} by h = {h} ends past the stop time {} \
-                     given to fmi2SetupExperiment",
-                    stop.seconds()
-                )));
-            }
-        }
         let step = Step {
             start: self.state.time,
             end,
@@ -445,6 +540,7 @@ impl<M: Fmi2Model> Instance<M> {
         match model.do_step(&self.vars, &mut self.state.values, step) {
             Ok(()) => {
                 self.state.time = end;
+                self.state.tick_remainder = exact - ticks;
                 self.state.last_successful_time = end;
                 self.state.inputs_set = false;
                 self.state.outputs_stale = true;
@@ -478,6 +574,66 @@ impl<M: Fmi2Model> Instance<M> {
         &self.state
     }
 
+    /// Judges a state decoded from bytes as strictly as the calls that could have made it:
+    /// every parameter and input as a set would, the parameters together, the times, and the
+    /// model's own state through [`Fmi2Model::validate_restored`].
+    pub fn validate(&self, s: &InstanceState<M>) -> Result<(), String> {
+        if s.values.len() != self.table.len() {
+            return Err(format!(
+                "the state holds {} values, this FMU has {} variables",
+                s.values.len(),
+                self.table.len()
+            ));
+        }
+        for (v, &x) in self.table.variables.iter().zip(&s.values.0) {
+            if matches!(v.causality, Causality::Parameter | Causality::Input) {
+                self.table.check_value(v, x)?;
+            }
+        }
+        M::check_parameters(&self.vars, &s.values)?;
+        let times = [s.time, s.start_time, s.last_successful_time];
+        if times.iter().any(|t| Time::from_ticks(t.ticks()).is_none()) {
+            return Err("a time in the state is out of range".into());
+        }
+        if s.time < s.start_time || s.last_successful_time > s.time {
+            return Err(format!(
+                "inconsistent times: start {} s, current {} s, last successful {} s",
+                s.start_time.seconds(),
+                s.time.seconds(),
+                s.last_successful_time.seconds()
+            ));
+        }
+        if let Some(stop) = s.stop_time {
+            if stop < s.start_time || s.time > stop {
+                return Err(format!(
+                    "inconsistent stop time {} s (start {} s, current {} s)",
+                    stop.seconds(),
+                    s.start_time.seconds(),
+                    s.time.seconds()
+                ));
+            }
+        }
+        if s.tick_remainder.is_nan() || s.tick_remainder.abs() > 0.5 {
+            return Err(format!(
+                "the sub-tick remainder {} is not in [-0.5, 0.5]",
+                s.tick_remainder
+            ));
+        }
+        match &s.model {
+            Some(m) => m.validate_restored(&self.vars, &s.values)?,
+            None if matches!(
+                s.fsm,
+                FsmState::StepComplete | FsmState::StepFailed | FsmState::Terminated
+            ) =>
+            {
+                return Err(format!("the state is {:?} but holds no model state", s.fsm))
+            }
+            None => {}
+        }
+        Ok(())
+    }
+
+    /// Restores a captured state (one this FMU made, or one [`Self::validate`] accepted).
     pub fn restore(&mut self, s: &InstanceState<M>) -> CallResult {
         if s.values.len() != self.table.len() {
             return Err(Failure::error(

@@ -4,9 +4,12 @@
 //! a step, all in plain Rust) and invokes [`export_fmu!`] once. The layer supplies the 34 C
 //! entry points of FMI 2.0 co-simulation and everything behind them:
 //!
-//! * pointer checks on every argument, `catch_unwind` on every entry point (a panic becomes a
-//!   logged `fmi2Error`, the instance moves to the Error state, the host lives on);
-//! * the calling-sequence state machine, with "illegal call sequence" messages;
+//! * opaque handles resolved through a registry ([`handles`]), so freed, double-freed and
+//!   foreign handles are refused without touching memory;
+//! * the calling-sequence state checked first in every entry point, with "illegal call
+//!   sequence" messages; then pointer checks on every argument;
+//! * `catch_unwind` around every entry point, logging included (a panic becomes a logged
+//!   `fmi2Error`, the instance moves to the Error state, the host lives on);
 //! * value checks from the variable table (unknown references, wrong types, non-finite inputs
 //!   and parameters, bounds, enumeration items), all-or-nothing per call;
 //! * time as integer nanoseconds ([`Time`]), communication points checked with a tolerance;
@@ -14,9 +17,13 @@
 //! * FMU state snapshots and their portable serialized form ([`state`]);
 //! * the model description and its GUID, generated from the same table ([`model_description`]).
 //!
-//! No global mutable state: every instance owns everything it uses.
+//! The only state shared between instances is the handle registry, touched by
+//! `fmi2Instantiate`, `fmi2FreeInstance` and the FMU-state calls; every instance owns
+//! everything else it uses.
 
 pub mod ffi;
+pub mod handles;
+#[cfg(feature = "in-process")]
 pub mod in_process;
 pub mod instance;
 pub mod logging;
@@ -39,8 +46,8 @@ pub use fmi_sys::fmi2 as sys;
 
 /// The model description of a model, generated from its table.
 pub fn model_description<M: Fmi2Model>() -> Result<String, String> {
-    let (table, _, _) = instance::Instance::<M>::interface();
-    model_description::generate(&M::info(), &table)
+    let interface = instance::Interface::<M>::new();
+    model_description::generate(&M::info(), &interface.table)
 }
 
 /// For each FMU crate's own test: fails when the committed `modelDescription/<name>.xml`

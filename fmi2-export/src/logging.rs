@@ -24,7 +24,7 @@ pub const CATEGORIES: &[(&str, &str)] = &[
     ("logAll", "Everything above and below"),
     (
         "logCalls",
-        "A trace of every FMI call with its arguments (off by default, switched on only by name)",
+        "A trace of every FMI call (on with loggingOn or with every category, or by name)",
     ),
 ];
 
@@ -36,7 +36,6 @@ const fn bit(i: usize) -> u32 {
 pub const CAT_WARNING: usize = 0;
 pub const CAT_DISCARD: usize = 1;
 pub const CAT_ERROR: usize = 2;
-pub const CAT_FATAL: usize = 3;
 pub const CAT_EVENTS: usize = 4;
 pub const CAT_ALL: usize = 5;
 pub const CAT_CALLS: usize = 6;
@@ -65,6 +64,8 @@ pub struct Logger {
     instance_name: CString,
     /// Categories switched on by `fmi2SetDebugLogging` (bit i = CATEGORIES[i]).
     enabled: u32,
+    /// `loggingOn` of `fmi2Instantiate`, which `fmi2Reset` returns to.
+    logging_on: bool,
 }
 
 impl Logger {
@@ -79,25 +80,20 @@ impl Logger {
             env,
             instance_name: sanitize(instance_name),
             enabled: 0,
+            logging_on,
         };
         l.set_all(logging_on);
         l
     }
 
-    pub fn instance_name(&self) -> &str {
-        self.instance_name.to_str().unwrap_or("?")
+    /// Switches every category on or off, as `fmi2SetDebugLogging` with no category names does.
+    pub fn set_all(&mut self, on: bool) {
+        self.enabled = if on { bit(CATEGORIES.len()) - 1 } else { 0 };
     }
 
-    /// Switches every category on or off; the call trace is never switched on this way
-    /// (it is only ever wanted by name).
-    pub fn set_all(&mut self, on: bool) {
-        self.enabled = if on {
-            (0..CATEGORIES.len())
-                .filter(|&i| i != CAT_CALLS)
-                .fold(0, |m, i| m | bit(i))
-        } else {
-            0
-        };
+    /// Back to what `loggingOn` asked for at instantiation.
+    pub fn restore_initial_setting(&mut self) {
+        self.set_all(self.logging_on);
     }
 
     /// Switches one category by name; `false` if the name is not declared.
@@ -127,10 +123,10 @@ impl Logger {
         self.enabled & bit(CAT_CALLS) != 0
     }
 
-    /// Logs a message in a category. Errors, fatal errors, warnings and discards are always
+    /// Logs a message in a category. Errors, warnings and discards are always
     /// passed on (a silent error gives the user nothing); other categories only when on.
     pub fn log(&self, status: Status, cat: usize, msg: &str) {
-        let always = matches!(cat, CAT_ERROR | CAT_FATAL | CAT_WARNING | CAT_DISCARD);
+        let always = matches!(cat, CAT_ERROR | CAT_WARNING | CAT_DISCARD);
         if !always && !self.is_on(cat) {
             return;
         }
@@ -188,12 +184,16 @@ mod tests {
         let mut l = Logger::new(None, std::ptr::null_mut(), "x", false);
         assert!(!l.is_on(CAT_EVENTS));
         l.set_all(true);
-        assert!(l.is_on(CAT_EVENTS) && !l.tracing(), "logCalls stays off");
-        assert!(l.set_category("logCalls", true));
-        assert!(l.tracing());
-        assert!(!l.set_category("logNothing", true));
+        assert!(
+            (0..CATEGORIES.len()).all(|c| l.is_on(c)),
+            "every category, the call trace included"
+        );
         l.set_all(false);
-        assert!(!l.is_on(CAT_EVENTS) && !l.tracing());
+        assert!(l.set_category("logCalls", true));
+        assert!(l.tracing() && !l.is_on(CAT_EVENTS));
+        assert!(!l.set_category("logNothing", true));
+        l.restore_initial_setting();
+        assert!(!l.is_on(CAT_EVENTS) && !l.tracing(), "loggingOn was false");
         assert_eq!(sanitize("a\0b").to_str().unwrap(), "a b");
     }
 }

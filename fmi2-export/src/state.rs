@@ -20,18 +20,59 @@ fn fnv1a(bytes: &[u8]) -> u64 {
     h
 }
 
+/// Bytes before the payload: magic, version, GUID length, GUID, payload length.
+fn header_len(guid: &str) -> usize {
+    8 + 4 + 4 + guid.len() + 8
+}
+
+fn payload_len<M: Fmi2Model>(state: &InstanceState<M>) -> Result<usize, String> {
+    postcard::serialize_with_flavor(state, postcard::ser_flavors::Size::default())
+        .map_err(|e| format!("cannot encode the state: {e}"))
+}
+
+/// The size of the serialized state, measured without encoding it.
+pub fn serialized_size<M: Fmi2Model>(
+    state: &InstanceState<M>,
+    guid: &str,
+) -> Result<usize, String> {
+    Ok(header_len(guid) + payload_len(state)? + 8)
+}
+
+/// Serializes `state` into `out`, which must hold exactly [`serialized_size`] bytes; nothing
+/// else is allocated.
+pub fn serialize_into<M: Fmi2Model>(
+    state: &InstanceState<M>,
+    guid: &str,
+    out: &mut [u8],
+) -> Result<(), String> {
+    let plen = payload_len(state)?;
+    let want = header_len(guid) + plen + 8;
+    if out.len() != want {
+        return Err(format!(
+            "size = {}, but the state takes {want} bytes (fmi2SerializedFMUstateSize)",
+            out.len()
+        ));
+    }
+    let glen = u32::try_from(guid.len()).map_err(|_| "GUID too long".to_string())?;
+    let (header, rest) = out.split_at_mut(header_len(guid));
+    header[..8].copy_from_slice(STATE_MAGIC);
+    header[8..12].copy_from_slice(&FORMAT_VERSION.to_le_bytes());
+    header[12..16].copy_from_slice(&glen.to_le_bytes());
+    header[16..16 + guid.len()].copy_from_slice(guid.as_bytes());
+    header[16 + guid.len()..].copy_from_slice(&(plen as u64).to_le_bytes());
+    postcard::to_slice(state, &mut rest[..plen])
+        .map_err(|e| format!("cannot encode the state: {e}"))?;
+    let body = want - 8;
+    let sum = fnv1a(&out[..body]);
+    out[body..].copy_from_slice(&sum.to_le_bytes());
+    Ok(())
+}
+
+/// The serialized state as a new vector (for tests and tools; the C layer writes into the
+/// caller's buffer with [`serialize_into`]).
 pub fn serialize<M: Fmi2Model>(state: &InstanceState<M>, guid: &str) -> Result<Vec<u8>, String> {
-    let payload =
-        postcard::to_allocvec(state).map_err(|e| format!("cannot encode the state: {e}"))?;
-    let mut out = Vec::with_capacity(32 + guid.len() + payload.len());
-    out.extend_from_slice(STATE_MAGIC);
-    out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
-    out.extend_from_slice(&(guid.len() as u32).to_le_bytes());
-    out.extend_from_slice(guid.as_bytes());
-    out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
-    out.extend_from_slice(&payload);
-    let sum = fnv1a(&out);
-    out.extend_from_slice(&sum.to_le_bytes());
+    let mut out = vec![0; serialized_size(state, guid)?];
+    serialize_into(state, guid, &mut out)?;
     Ok(out)
 }
 
@@ -66,14 +107,17 @@ pub fn deserialize<M: Fmi2Model>(bytes: &[u8], guid: &str) -> Result<InstanceSta
         ));
     }
     let plen = u64::from_le_bytes(take(&mut r, 8, "header")?.try_into().unwrap_or_default());
-    let plen = usize::try_from(plen).map_err(|_| "payload length out of range".to_string())?;
-    if r.len() != plen.saturating_add(8) {
+    // The announced length is untrusted: compare it with what is there, without arithmetic
+    // that a length near 2^64 could overflow.
+    let given = r.len().saturating_sub(8) as u64;
+    if r.len() < 8 || plen != given {
         return Err(format!(
-            "wrong size: the header announces {} bytes, {} were given",
-            bytes.len() - r.len() + plen + 8,
-            bytes.len()
+            "wrong size: the header announces a payload of {plen} bytes, the bytes hold {given} \
+             (after a {}-byte header, with an 8-byte checksum)",
+            bytes.len() - r.len()
         ));
     }
+    let plen = plen as usize;
     let payload = take(&mut r, plen, "payload")?;
     let body_len = bytes.len() - 8;
     let sum = u64::from_le_bytes(take(&mut r, 8, "checksum")?.try_into().unwrap_or_default());

@@ -10,19 +10,25 @@ pub const TICKS_PER_SECOND: i64 = 1_000_000_000;
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
 pub struct Time(pub i64);
 
-/// Largest magnitude of a time in seconds that maps to ticks (about 292 years would overflow;
-/// a billion seconds is plenty and keeps every sum of two times in range).
-const MAX_SECONDS: f64 = 1.0e9;
-
 impl Time {
     pub const ZERO: Time = Time(0);
 
+    /// Largest magnitude of a time in seconds (about 292 years would overflow the ticks; a
+    /// billion seconds is plenty and keeps every sum of two times in range).
+    pub const MAX_SECONDS: f64 = 1.0e9;
+    const MAX_TICKS: i64 = 1_000_000_000 * TICKS_PER_SECOND;
+
     /// The nearest tick to `seconds`, or `None` for non-finite or out-of-range values.
     pub fn from_seconds(seconds: f64) -> Option<Time> {
-        if !seconds.is_finite() || seconds.abs() > MAX_SECONDS {
+        if !seconds.is_finite() || seconds.abs() > Self::MAX_SECONDS {
             return None;
         }
         Some(Time((seconds * TICKS_PER_SECOND as f64).round() as i64))
+    }
+
+    /// `ticks` as a time, or `None` beyond [`Self::MAX_SECONDS`].
+    pub fn from_ticks(ticks: i64) -> Option<Time> {
+        (ticks.checked_abs()? <= Self::MAX_TICKS).then_some(Time(ticks))
     }
 
     /// Seconds, as the nearest double to the exact tick count / 1e9.
