@@ -400,58 +400,48 @@ def test_setting_inputs_twice_changes_nothing(fmu_dir, record_property, disc):
             )
 
 
-def test_held_sample_not_absorbed_twice(fmu_dir, record_property):
-    """(a) Outputs read right after fmi2DoStep (no new input) equal those read before it.
-    (b) Idle steps (no input set) advance time only: a controller sampled every 2 ms but stepped
-    every 1 ms (inputs set before every other step) gives, at each sample, the outputs of a
-    controller stepped every 2 ms with the same samples (implicit: h = t_k - t_last sample).
-    Closed loop, 2 s: the 2 ms controller drives the plant, the 1 ms one is a shadow."""
+def test_held_inputs_commit_whether_or_not_they_are_set_again(fmu_dir, record_property):
+    """FMI 2.0 has no notion of "no input set since the last step": every fmi2DoStep commits
+    the inputs as they stand. (a) Outputs read right after fmi2DoStep (no new input) equal
+    those read before it. (b) A controller whose held inputs are set again before every 1 ms
+    step and one whose inputs are set only when they change (every other step) compute
+    bit-identical outputs at every step. Closed loop, 2 s: the first controller drives the
+    plant, the second is a shadow."""
     stop, h = 2.0, 1e-3
     ref = Direct(fmu_dir, "AttitudeReference", "reference", {}, stop)
-    a = Direct(fmu_dir, "HosmdoAttitudeController", "controller_2ms", {}, stop)
-    b = Direct(fmu_dir, "HosmdoAttitudeController", "controller_1ms", {}, stop)
+    a = Direct(fmu_dir, "HosmdoAttitudeController", "controller_every_step", {}, stop)
+    b = Direct(fmu_dir, "HosmdoAttitudeController", "controller_on_change", {}, stop)
     plt = Direct(fmu_dir, "QuadrotorAttitudePlant", "plant", dict(cosim.PAPER_DISTURBANCE), stop)
-    after_step_mismatch, idle_mismatch = [], []
-    max_ab, scale_ab = 0.0, 0.0
+    after_step_mismatch, style_mismatch = [], []
     try:
         n = int(round(stop / h))
-        for k in range(0, n + 1, 2):
+        inputs = None
+        for k in range(n + 1):
             t = k * h
-            inputs = np.concatenate([plt.get(cosim.MEASURED), ref.get(cosim.REF_SIGNALS)])
+            if k % 2 == 0:  # a new sample every 2 ms, held in between
+                inputs = np.concatenate([plt.get(cosim.MEASURED), ref.get(cosim.REF_SIGNALS)])
+                b.set(CTL_INPUTS, inputs)
             a.set(CTL_INPUTS, inputs)
-            b.set(CTL_INPUTS, inputs)
-            oa, ob = a.get(CTL_OUTPUTS), b.get(CTL_OUTPUTS)
-            max_ab = max(max_ab, float(np.max(np.abs(oa - ob))))
-            scale_ab = max(scale_ab, float(np.max(np.abs(oa))))
+            oa = a.get(CTL_OUTPUTS)
             plt.set(cosim.COMMANDS, oa[:3])
             if k >= n:
                 break
-            a.step(t, 2 * h)
+            a.step(t, h)
             b.step(t, h)
-            if not np.array_equal(a.get(CTL_OUTPUTS), oa):
-                after_step_mismatch.append(("2ms", t))
-            if not np.array_equal(b.get(CTL_OUTPUTS), ob):
-                after_step_mismatch.append(("1ms", t))
-            b.step(t + h, h)  # no new sample
-            if not np.array_equal(b.get(CTL_OUTPUTS), ob):
-                idle_mismatch.append(t + h)
-            for j in (0, 1):
-                ref.step(t + j * h, h)
-                plt.step(t + j * h, h)
+            # Read after the step, before any set: both show what their step committed.
+            after_a, after_b = a.get(CTL_OUTPUTS), b.get(CTL_OUTPUTS)
+            if not np.array_equal(after_a, oa):
+                after_step_mismatch.append(t)
+            if not np.array_equal(after_a, after_b):
+                style_mismatch.append(t)
+            ref.step(t, h)
+            plt.step(t, h)
     finally:
         for c in (ref, a, b, plt):
             c.close()
-    record_property("max_abs_diff_2ms_vs_1ms_with_idle_steps", max_ab)
-    print(f"  max |outputs(2 ms) - outputs(1 ms + idle)| = {max_ab:.3g} (outputs up to {scale_ab:.3g})")
-    assert not after_step_mismatch, f"outputs changed across fmi2DoStep with no new sample: {after_step_mismatch[:5]}"
-    assert not idle_mismatch, f"outputs changed across an idle step (no new sample) at t = {idle_mismatch[:5]}"
-    assert max_ab <= 1e-9 * max(scale_ab, 1.0), (
-        f"a controller stepped every 1 ms with samples every 2 ms differs from one stepped every 2 ms "
-        f"by {max_ab:.3g} (outputs up to {scale_ab:.3g}): a held sample was absorbed twice or an idle step did work"
-    )
-
-
-# --- 9: master order ---------------------------------------------------------------------------
+    record_property("style_mismatches", len(style_mismatch))
+    assert not after_step_mismatch, f"outputs changed across fmi2DoStep with no new input: {after_step_mismatch[:5]}"
+    assert not style_mismatch, f"setting held inputs again changed the outputs at t = {style_mismatch[:5]}"
 
 
 def test_set_step_get_close_to_gauss_seidel(run, record_property):
