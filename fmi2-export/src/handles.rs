@@ -48,6 +48,7 @@ pub struct Owner(pub u64);
 
 impl Owner {
     /// The 16-bit tag carried by this owner's handles, top bit set.
+    #[inline]
     fn tag(self) -> u64 {
         ((self.0 ^ (self.0 >> 16) ^ (self.0 >> 32) ^ (self.0 >> 48)) & 0xffff) | 0x8000
     }
@@ -82,6 +83,7 @@ static REGISTRY: Registry = Registry {
     }),
 };
 
+#[inline]
 fn slot(index: u32) -> Option<&'static Slot> {
     let chunk = REGISTRY
         .chunks
@@ -131,6 +133,7 @@ pub fn register(owner: Owner, object: *mut ()) -> Option<*mut std::ffi::c_void> 
     Some(handle as usize as *mut std::ffi::c_void)
 }
 
+#[inline]
 fn decode(owner: Owner, handle: *const std::ffi::c_void) -> Option<(u32, u32, &'static Slot)> {
     let h = handle as usize as u64;
     if h >> TAG_SHIFT != owner.tag() {
