@@ -2,7 +2,7 @@
 """The paper's scenario from target/fmu/QuadrotorAttitudeLoop.ssp, run by FMPy's SSP runner.
 
 `fmpy.ssp.simulate_ssp` neither applies the SSD's parameter bindings nor records anything but
-connector values (shared/spec/interface.md, "The system file"), so this script reads the
+connector values (docs/masters.md, "Why the file looks like this"), so this script reads the
 bindings (`read_ssd`) and passes them as one ParameterSet whose parameters are named
 `<component>.<variable>`. Its loop is a Jacobi master started from zero inputs: at t_k every
 component gets the connector values read after the previous step (0.0 before the first), all

@@ -1,5 +1,5 @@
 """AttitudeReference only: its outputs against the analytic trajectory of the paper
-(Section 5 of /work/shared/spec/equations.md) and of the `custom` profile."""
+(docs/equations.md, "The paper's scenario") and of the `custom` profile."""
 
 from __future__ import annotations
 

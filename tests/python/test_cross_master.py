@@ -3,7 +3,7 @@ in every master: scripts/cosim.py (Gauss-Seidel and set-step-get), FMPy's `simul
 libcosim and a container FMU, all with the parameter values the file binds.
 
 * The SSD and the three SSVs validate against the SSP 1.0 schemas FMPy ships, and hold what
-  shared/spec/interface.md ("The system file") says the masters read.
+  docs/masters.md ("Why the file looks like this") says the masters read.
 * After initialization every master holds the .ssv values (plant.d_tau_x, controller.J_y).
 * Masters with the same semantics give bit-identical trajectories: FMPy's runner is a Jacobi
   loop started from zero inputs, libcosim one started from the initial outputs; a plain loop

@@ -10,7 +10,7 @@
 //! Section 5 disturbance on the plant; the default experiment with the step in an
 //! `osp:FixedStepAlgorithm` annotation. No Enumeration appears anywhere (libcosim crashes on
 //! them; the contract chooses Enumeration defaults that need no setting).
-//! `shared/spec/interface.md`, "The system file (SSP 1.0)", says why each choice is made.
+//! `docs/masters.md`, "Why the file looks like this", says why each choice is made.
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::io::Write as _;
@@ -52,7 +52,7 @@ const NS: &str = concat!(
     r#"xmlns:osp="http://opensimulationplatform.com/SSP/OSPAnnotations""#,
 );
 
-/// The connections the contract requires (shared/spec/interface.md, "The coupled system"):
+/// The connections the contract requires (docs/interface.md, "The coupled system"):
 /// (start component, end component, variable name on both sides).
 pub fn contract_connections() -> Vec<(&'static str, &'static str, String)> {
     let angles = ["phi", "theta", "psi"];
@@ -449,7 +449,7 @@ pub fn generate(xmls: &[(&str, &str)]) -> Result<Files, String> {
     );
     ssd += &format!(
         "  <ssd:System name=\"{NAME}\" description=\"Quadrotor attitude loop: reference, HOSMDO \
-         controller and plant, coupled as shared/spec/interface.md says\">\n"
+         controller and plant, coupled as the project's docs/interface.md says\">\n"
     );
     ssd += "    <ssd:Elements>\n";
     for m in &models {
