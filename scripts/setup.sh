@@ -1,15 +1,21 @@
 #!/usr/bin/env bash
-# Installs what a fresh machine lacks: libclang-dev (fmi-sys runs bindgen) and the Python
+# Installs what a fresh machine lacks: libclang-dev (fmi-sys runs bindgen), valgrind, and the Python
 # virtual environment in .venv from the pinned requirements. Idempotent and quiet when done.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-if ! dpkg -s libclang-dev >/dev/null 2>&1; then
+# libclang-dev: fmi-sys runs bindgen. valgrind: the C master's hostile calls run under it.
+missing=""
+for pkg in libclang-dev valgrind; do
+    dpkg -s "$pkg" >/dev/null 2>&1 || missing="$missing $pkg"
+done
+if [ -n "$missing" ]; then
     SUDO=""
     [ "$(id -u)" -eq 0 ] || SUDO="sudo"
-    echo "setup: installing libclang-dev (needed by fmi-sys's bindgen)"
+    echo "setup: installing$missing"
     $SUDO apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq libclang-dev >/dev/null
+    # shellcheck disable=SC2086
+    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq $missing >/dev/null
 fi
 
 stamp=.venv/.requirements.sha
