@@ -280,7 +280,7 @@ pub unsafe fn instantiate<M: Fmi2Model>(
                 M::info().model_name
             ));
         }
-        let interface = Interface::<M>::new();
+        let interface = Interface::<M>::shared();
         match c_str(guid) {
             None => return Err("fmuGUID is NULL or not UTF-8".into()),
             Some(g) if g != interface.guid => {
@@ -805,7 +805,7 @@ pub unsafe fn serialized_fmu_state_size<M: Fmi2Model>(
         if size.is_null() {
             return Err(Failure::error(format!("{}: size is NULL", e.name)));
         }
-        *size = state::serialized_size(&snap.state, &inst.guid)
+        *size = state::serialized_size(&snap.state, inst.guid)
             .map_err(|m| Failure::error(format!("{}: {m}", e.name)))?;
         Ok(Status::Ok)
     })
@@ -830,7 +830,7 @@ pub unsafe fn serialize_fmu_state<M: Fmi2Model>(
         })?;
         let out = out_slice(bytes as *mut u8, size)
             .ok_or_else(|| Failure::error(format!("{}: serializedState is NULL", e.name)))?;
-        state::serialize_into(&snap.state, &inst.guid, out)
+        state::serialize_into(&snap.state, inst.guid, out)
             .map_err(|m| Failure::error(format!("{}: {m}", e.name)))?;
         Ok(Status::Ok)
     })
@@ -852,7 +852,7 @@ pub unsafe fn deserialize_fmu_state<M: Fmi2Model>(
         }
         let data = in_slice(bytes as *const u8, size)
             .ok_or_else(|| Failure::error(format!("{}: serializedState is NULL", e.name)))?;
-        let mut st: InstanceState<M> = state::deserialize(data, &inst.guid)
+        let mut st: InstanceState<M> = state::deserialize(data, inst.guid)
             .map_err(|m| Failure::error(format!("{}: {m}", e.name)))?;
         inst.validate(&st)
             .map_err(|m| Failure::error(format!("{}: the state is refused: {m}", e.name)))?;

@@ -2,6 +2,9 @@
 //! model behind them. The C entry points (`ffi`) resolve handles, check the calling-sequence
 //! state first (one mask per entry point), then the pointers, catch panics and translate.
 
+use std::any::{Any, TypeId};
+use std::sync::Mutex;
+
 use serde::{Deserialize, Serialize};
 
 use crate::logging::{Logger, Status, CAT_DISCARD, CAT_EVENTS};
@@ -169,6 +172,29 @@ impl<M: Fmi2Model> Interface<M> {
     }
 }
 
+impl<M: Fmi2Model> Interface<M> {
+    /// The interface of `M`, built once per process and shared by all its instances: declaring
+    /// the table and hashing the model description for the GUID is most of the cost of an
+    /// instantiation, and a Monte Carlo study makes tens of thousands of instances. (Rust has
+    /// no generic statics, hence one small map keyed by type, locked only here.)
+    pub fn shared() -> &'static Interface<M> {
+        type Shared = &'static (dyn Any + Send + Sync);
+        static MADE: Mutex<Vec<(TypeId, Shared)>> = Mutex::new(Vec::new());
+        let mut made = MADE.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
+        let id = TypeId::of::<M>();
+        if let Some(i) = made
+            .iter()
+            .find(|(t, _)| *t == id)
+            .and_then(|(_, i)| i.downcast_ref::<Interface<M>>())
+        {
+            return i;
+        }
+        let i: &'static Interface<M> = Box::leak(Box::new(Interface::new()));
+        made.push((id, i));
+        i
+    }
+}
+
 impl<M: Fmi2Model> Default for Interface<M> {
     fn default() -> Self {
         Self::new()
@@ -177,9 +203,9 @@ impl<M: Fmi2Model> Default for Interface<M> {
 
 pub struct Instance<M: Fmi2Model> {
     pub logger: Logger,
-    pub table: VariableTable,
-    pub vars: M::Vars,
-    pub guid: String,
+    pub table: &'static VariableTable,
+    pub vars: &'static M::Vars,
+    pub guid: &'static str,
     pub state: InstanceState<M>,
     /// Where a set's values are judged together before any is written (kept, so a set
     /// allocates nothing).
@@ -190,18 +216,18 @@ pub struct Instance<M: Fmi2Model> {
 
 impl<M: Fmi2Model> Instance<M> {
     pub fn new(logger: Logger) -> Self {
-        Self::from_interface(logger, Interface::new())
+        Self::from_interface(logger, Interface::shared())
     }
 
-    pub fn from_interface(logger: Logger, interface: Interface<M>) -> Self {
+    pub fn from_interface(logger: Logger, interface: &'static Interface<M>) -> Self {
         let Interface { table, vars, guid } = interface;
-        let state = Self::initial_state(&table);
+        let state = Self::initial_state(table);
         Instance {
             logger,
             tentative: state.values.clone(),
             table,
             vars,
-            guid,
+            guid: guid.as_str(),
             state,
             snapshots: Vec::new(),
         }
@@ -285,7 +311,7 @@ impl<M: Fmi2Model> Instance<M> {
     /// Builds the model from the current parameters if it is not built yet.
     fn ensure_model(&mut self, function: &str) -> Result<(), Failure> {
         if self.state.model.is_none() {
-            let m = M::instantiate(&self.vars, &self.state.values, self.state.start_time)
+            let m = M::instantiate(self.vars, &self.state.values, self.state.start_time)
                 .map_err(|e| Failure::error(format!("{function}: {e}")))?;
             self.state.model = Some(m);
             self.state.outputs_stale = true;
@@ -315,7 +341,7 @@ impl<M: Fmi2Model> Instance<M> {
     /// Back to the state after `fmi2Instantiate`: start values, and the debug logging asked
     /// for there.
     pub fn reset(&mut self) -> CallResult {
-        self.state = Self::initial_state(&self.table);
+        self.state = Self::initial_state(self.table);
         self.logger.restore_initial_setting();
         self.logger
             .log(Status::Ok, CAT_EVENTS, "reset to the start values");
@@ -333,7 +359,7 @@ impl<M: Fmi2Model> Instance<M> {
                     time: self.state.time,
                     inputs_set: self.state.inputs_set,
                 };
-                if let Err(e) = m.calculate_outputs(&self.vars, &mut self.state.values, point) {
+                if let Err(e) = m.calculate_outputs(self.vars, &mut self.state.values, point) {
                     return Err(self.fail(format!("{function}: {e}")));
                 }
                 self.state.outputs_stale = false;
@@ -440,7 +466,7 @@ impl<M: Fmi2Model> Instance<M> {
             for (i, &vr) in vrs.iter().enumerate() {
                 self.tentative.0[vr as usize] = value(i);
             }
-            M::check_parameters(&self.vars, &self.tentative).map_err(|e| {
+            M::check_parameters(self.vars, &self.tentative).map_err(|e| {
                 let set: Vec<String> = vrs
                     .iter()
                     .enumerate()
@@ -537,7 +563,7 @@ impl<M: Fmi2Model> Instance<M> {
             Some(m) => m,
             None => return Err(self.fail("fmi2DoStep: the model was not initialized".into())),
         };
-        match model.do_step(&self.vars, &mut self.state.values, step) {
+        match model.do_step(self.vars, &mut self.state.values, step) {
             Ok(()) => {
                 self.state.time = end;
                 self.state.tick_remainder = exact - ticks;
@@ -590,7 +616,7 @@ impl<M: Fmi2Model> Instance<M> {
                 self.table.check_value(v, x)?;
             }
         }
-        M::check_parameters(&self.vars, &s.values)?;
+        M::check_parameters(self.vars, &s.values)?;
         let times = [s.time, s.start_time, s.last_successful_time];
         if times.iter().any(|t| Time::from_ticks(t.ticks()).is_none()) {
             return Err("a time in the state is out of range".into());
@@ -620,7 +646,7 @@ impl<M: Fmi2Model> Instance<M> {
             ));
         }
         match &s.model {
-            Some(m) => m.validate_restored(&self.vars, &s.values)?,
+            Some(m) => m.validate_restored(self.vars, &s.values)?,
             None if matches!(
                 s.fsm,
                 FsmState::StepComplete | FsmState::StepFailed | FsmState::Terminated

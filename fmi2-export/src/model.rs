@@ -108,7 +108,7 @@ pub enum StepError {
 /// value itself plus the variable values, so a model keeps everything that evolves in `Self`.
 pub trait Fmi2Model: Clone + Send + Serialize + DeserializeOwned + 'static {
     /// The handles of the model's variables, taken once from the table.
-    type Vars: Send + 'static;
+    type Vars: Send + Sync + 'static;
 
     fn info() -> ModelInfo;
 

@@ -484,12 +484,7 @@ impl Fmi2Model for ControllerFmu {
         Ok(())
     }
 
-    fn do_step(
-        &mut self,
-        vars: &Vars,
-        v: &mut Values,
-        step: Step,
-    ) -> Result<(), StepError> {
+    fn do_step(&mut self, vars: &Vars, v: &mut Values, step: Step) -> Result<(), StepError> {
         let e = self
             .evaluation(vars, v, step.start)
             .map_err(StepError::Error)?;

@@ -297,12 +297,7 @@ impl Fmi2Model for PlantFmu {
         Ok(())
     }
 
-    fn do_step(
-        &mut self,
-        vars: &Vars,
-        v: &mut Values,
-        step: Step,
-    ) -> Result<(), StepError> {
+    fn do_step(&mut self, vars: &Vars, v: &mut Values, step: Step) -> Result<(), StepError> {
         let u = v.real3(&vars.u);
         let d = v.real3(&vars.d_tau);
         let h = step.end.ticks() - step.start.ticks();

@@ -139,12 +139,7 @@ impl Fmi2Model for AttitudeReference {
         Ok(())
     }
 
-    fn do_step(
-        &mut self,
-        _vars: &Vars,
-        _v: &mut Values,
-        _step: Step,
-    ) -> Result<(), StepError> {
+    fn do_step(&mut self, _vars: &Vars, _v: &mut Values, _step: Step) -> Result<(), StepError> {
         // Analytic in time: nothing to integrate; the outputs are evaluated at the new time.
         Ok(())
     }
