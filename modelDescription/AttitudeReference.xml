@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="AttitudeReference" guid="{3163cf03-13e4-54c1-9f21-bbf304038313}" description="Desired quadrotor attitude (ZYX Euler angles) and its first three time derivatives, analytic" version="0.1.0" generationTool="fmi2-export (Rust)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="AttitudeReference" guid="{598d48e2-2109-517c-82e3-1575a9d4d427}" description="Desired quadrotor attitude (ZYX Euler angles) and its first three time derivatives, analytic" version="0.1.0" generationTool="fmi2-export (Rust)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="attitude_reference" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -84,58 +84,58 @@
       <Enumeration declaredType="Profile" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="phi.offset" valueReference="13" description="custom profile: constant offset of phi" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="phi.step_time" valueReference="14" description="custom profile: time of the step of phi" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.0"/>
+      <Real unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="phi.step_height" valueReference="15" description="custom profile: height of the step of phi" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="phi.amplitude" valueReference="16" description="custom profile: sine amplitude of phi" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="0.0" max="6.283185307179586" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="phi.frequency" valueReference="17" description="custom profile: sine frequency of phi" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Hz" start="0.0"/>
+      <Real unit="Hz" min="0.0" max="100.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="phi.phase" valueReference="18" description="custom profile: sine phase of phi" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="theta.offset" valueReference="19" description="custom profile: constant offset of theta" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="theta.step_time" valueReference="20" description="custom profile: time of the step of theta" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.0"/>
+      <Real unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="theta.step_height" valueReference="21" description="custom profile: height of the step of theta" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="theta.amplitude" valueReference="22" description="custom profile: sine amplitude of theta" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="0.0" max="6.283185307179586" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="theta.frequency" valueReference="23" description="custom profile: sine frequency of theta" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Hz" start="0.0"/>
+      <Real unit="Hz" min="0.0" max="100.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="theta.phase" valueReference="24" description="custom profile: sine phase of theta" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="psi.offset" valueReference="25" description="custom profile: constant offset of psi" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="psi.step_time" valueReference="26" description="custom profile: time of the step of psi" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.0"/>
+      <Real unit="s" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="psi.step_height" valueReference="27" description="custom profile: height of the step of psi" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="psi.amplitude" valueReference="28" description="custom profile: sine amplitude of psi" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="0.0" max="6.283185307179586" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="psi.frequency" valueReference="29" description="custom profile: sine frequency of psi" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Hz" start="0.0"/>
+      <Real unit="Hz" min="0.0" max="100.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="psi.phase" valueReference="30" description="custom profile: sine phase of psi" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="0.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HosmdoAttitudeController" guid="{2ae7327d-ab0a-5ee5-965f-d7f4827236ab}" description="Quadrotor attitude controller with high-order sliding-mode disturbance observers and actuator dynamics (FOPTD), sampled at the communication points" version="0.1.0" generationTool="fmi2-export (Rust)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="HosmdoAttitudeController" guid="{ecdfa5e8-ac54-5b64-aa26-8635c2e2ce9a}" description="Quadrotor attitude controller with high-order sliding-mode disturbance observers and actuator dynamics (FOPTD), sampled at the communication points" version="0.1.0" generationTool="fmi2-export (Rust)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="hosmdo_attitude_controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -229,151 +229,151 @@
       <Enumeration declaredType="Discretization" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="J_x" valueReference="54" description="moment of inertia about x the controller is designed on" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0.0" start="0.1025"/>
+      <Real unit="kg.m2" min="0.000001" max="1000.0" start="0.1025"/>
     </ScalarVariable>
     <ScalarVariable name="J_y" valueReference="55" description="moment of inertia about y the controller is designed on" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0.0" start="0.0859"/>
+      <Real unit="kg.m2" min="0.000001" max="1000.0" start="0.0859"/>
     </ScalarVariable>
     <ScalarVariable name="J_z" valueReference="56" description="moment of inertia about z the controller is designed on" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0.0" start="0.115"/>
+      <Real unit="kg.m2" min="0.000001" max="1000.0" start="0.115"/>
     </ScalarVariable>
     <ScalarVariable name="T_a" valueReference="57" description="actuator time constant the controller is designed on" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" start="0.1"/>
+      <Real unit="s" min="0.0001" max="10.0" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="t_d" valueReference="58" description="actuator transport delay (used by the virtual sensor)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" start="0.04"/>
+      <Real unit="s" min="0.0" max="1.0" start="0.04"/>
     </ScalarVariable>
     <ScalarVariable name="tau_x_0" valueReference="59" description="virtual sensor: initial torque and command history before the start" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" start="0.0"/>
+      <Real unit="N.m" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="tau_y_0" valueReference="60" description="virtual sensor: initial torque and command history before the start" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" start="0.0"/>
+      <Real unit="N.m" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="tau_z_0" valueReference="61" description="virtual sensor: initial torque and command history before the start" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" start="0.0"/>
+      <Real unit="N.m" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="delay_capacity" valueReference="62" description="virtual sensor: commands its delay line holds within the last t_d" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="10000000" start="40001"/>
+      <Integer min="1" max="1000000" start="40001"/>
     </ScalarVariable>
     <ScalarVariable name="roll.k1" valueReference="63" description="roll: feedback gain k1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="2.0"/>
+      <Real unit="1/s" min="0.001" max="10000.0" start="2.0"/>
     </ScalarVariable>
     <ScalarVariable name="roll.k2" valueReference="64" description="roll: feedback gain k2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="8.0"/>
+      <Real unit="1/s" min="0.001" max="10000.0" start="8.0"/>
     </ScalarVariable>
     <ScalarVariable name="roll.k3" valueReference="65" description="roll: feedback gain k3" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="10.0"/>
+      <Real unit="1/s" min="-10000.0" max="10000.0" start="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="roll.hosmdo1.beta0" valueReference="66" description="roll: HOSMDO1 (f1) gain beta0, magnitude" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="10.0"/>
+      <Real min="0.000001" max="1000000.0" start="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="roll.hosmdo1.beta1" valueReference="67" description="roll: HOSMDO1 (f1) gain beta1, magnitude" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="100.0"/>
+      <Real min="0.000001" max="1000000.0" start="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="roll.hosmdo1.beta2" valueReference="68" description="roll: HOSMDO1 (f1) gain beta2, magnitude" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="100.0"/>
+      <Real min="0.000001" max="1000000.0" start="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="roll.hosmdo1.beta3" valueReference="69" description="roll: HOSMDO1 (f1) gain beta3, magnitude" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="30.0"/>
+      <Real min="0.000001" max="1000000.0" start="30.0"/>
     </ScalarVariable>
     <ScalarVariable name="roll.hosmdo2.beta0" valueReference="70" description="roll: HOSMDO2 (f2) gain beta0, magnitude" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real min="0.000001" max="1000000.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="roll.hosmdo2.beta1" valueReference="71" description="roll: HOSMDO2 (f2) gain beta1, magnitude" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real min="0.000001" max="1000000.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="roll.hosmdo2.beta2" valueReference="72" description="roll: HOSMDO2 (f2) gain beta2, magnitude" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="0.1"/>
+      <Real min="0.000001" max="1000000.0" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="roll.hosmdo3.beta0" valueReference="73" description="roll: HOSMDO3 (f3) gain beta0, magnitude" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real min="0.000001" max="1000000.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="roll.hosmdo3.beta1" valueReference="74" description="roll: HOSMDO3 (f3) gain beta1, magnitude" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="0.1"/>
+      <Real min="0.000001" max="1000000.0" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="roll.hosmdo3.beta2" valueReference="75" description="roll: HOSMDO3 (f3) gain beta2, magnitude" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="0.01"/>
+      <Real min="0.000001" max="1000000.0" start="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="pitch.k1" valueReference="76" description="pitch: feedback gain k1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="2.0"/>
+      <Real unit="1/s" min="0.001" max="10000.0" start="2.0"/>
     </ScalarVariable>
     <ScalarVariable name="pitch.k2" valueReference="77" description="pitch: feedback gain k2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="8.0"/>
+      <Real unit="1/s" min="0.001" max="10000.0" start="8.0"/>
     </ScalarVariable>
     <ScalarVariable name="pitch.k3" valueReference="78" description="pitch: feedback gain k3" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="10.0"/>
+      <Real unit="1/s" min="-10000.0" max="10000.0" start="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="pitch.hosmdo1.beta0" valueReference="79" description="pitch: HOSMDO1 (f1) gain beta0, magnitude" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="10.0"/>
+      <Real min="0.000001" max="1000000.0" start="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="pitch.hosmdo1.beta1" valueReference="80" description="pitch: HOSMDO1 (f1) gain beta1, magnitude" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="100.0"/>
+      <Real min="0.000001" max="1000000.0" start="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="pitch.hosmdo1.beta2" valueReference="81" description="pitch: HOSMDO1 (f1) gain beta2, magnitude" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="100.0"/>
+      <Real min="0.000001" max="1000000.0" start="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="pitch.hosmdo1.beta3" valueReference="82" description="pitch: HOSMDO1 (f1) gain beta3, magnitude" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="30.0"/>
+      <Real min="0.000001" max="1000000.0" start="30.0"/>
     </ScalarVariable>
     <ScalarVariable name="pitch.hosmdo2.beta0" valueReference="83" description="pitch: HOSMDO2 (f2) gain beta0, magnitude" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real min="0.000001" max="1000000.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="pitch.hosmdo2.beta1" valueReference="84" description="pitch: HOSMDO2 (f2) gain beta1, magnitude" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real min="0.000001" max="1000000.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="pitch.hosmdo2.beta2" valueReference="85" description="pitch: HOSMDO2 (f2) gain beta2, magnitude" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="0.1"/>
+      <Real min="0.000001" max="1000000.0" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="pitch.hosmdo3.beta0" valueReference="86" description="pitch: HOSMDO3 (f3) gain beta0, magnitude" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real min="0.000001" max="1000000.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="pitch.hosmdo3.beta1" valueReference="87" description="pitch: HOSMDO3 (f3) gain beta1, magnitude" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="0.1"/>
+      <Real min="0.000001" max="1000000.0" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="pitch.hosmdo3.beta2" valueReference="88" description="pitch: HOSMDO3 (f3) gain beta2, magnitude" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="0.01"/>
+      <Real min="0.000001" max="1000000.0" start="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="yaw.k1" valueReference="89" description="yaw: feedback gain k1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="2.0"/>
+      <Real unit="1/s" min="0.001" max="10000.0" start="2.0"/>
     </ScalarVariable>
     <ScalarVariable name="yaw.k2" valueReference="90" description="yaw: feedback gain k2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="8.0"/>
+      <Real unit="1/s" min="0.001" max="10000.0" start="8.0"/>
     </ScalarVariable>
     <ScalarVariable name="yaw.k3" valueReference="91" description="yaw: feedback gain k3" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="10.0"/>
+      <Real unit="1/s" min="-10000.0" max="10000.0" start="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="yaw.hosmdo1.beta0" valueReference="92" description="yaw: HOSMDO1 (f1) gain beta0, magnitude" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="10.0"/>
+      <Real min="0.000001" max="1000000.0" start="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="yaw.hosmdo1.beta1" valueReference="93" description="yaw: HOSMDO1 (f1) gain beta1, magnitude" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="100.0"/>
+      <Real min="0.000001" max="1000000.0" start="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="yaw.hosmdo1.beta2" valueReference="94" description="yaw: HOSMDO1 (f1) gain beta2, magnitude" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="100.0"/>
+      <Real min="0.000001" max="1000000.0" start="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="yaw.hosmdo1.beta3" valueReference="95" description="yaw: HOSMDO1 (f1) gain beta3, magnitude" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="30.0"/>
+      <Real min="0.000001" max="1000000.0" start="30.0"/>
     </ScalarVariable>
     <ScalarVariable name="yaw.hosmdo2.beta0" valueReference="96" description="yaw: HOSMDO2 (f2) gain beta0, magnitude" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real min="0.000001" max="1000000.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="yaw.hosmdo2.beta1" valueReference="97" description="yaw: HOSMDO2 (f2) gain beta1, magnitude" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real min="0.000001" max="1000000.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="yaw.hosmdo2.beta2" valueReference="98" description="yaw: HOSMDO2 (f2) gain beta2, magnitude" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="0.1"/>
+      <Real min="0.000001" max="1000000.0" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="yaw.hosmdo3.beta0" valueReference="99" description="yaw: HOSMDO3 (f3) gain beta0, magnitude" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real min="0.000001" max="1000000.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="yaw.hosmdo3.beta1" valueReference="100" description="yaw: HOSMDO3 (f3) gain beta1, magnitude" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="0.1"/>
+      <Real min="0.000001" max="1000000.0" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="yaw.hosmdo3.beta2" valueReference="101" description="yaw: HOSMDO3 (f3) gain beta2, magnitude" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="0.01"/>
+      <Real min="0.000001" max="1000000.0" start="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="u_max" valueReference="102" description="command saturation per axis; 0 means none" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" min="0.0" start="0.0"/>
+      <Real unit="N.m" min="0.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

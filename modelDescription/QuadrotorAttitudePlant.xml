@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="QuadrotorAttitudePlant" guid="{3701e9fb-74af-5481-bf6a-244623a8c26d}" description="Quadrotor attitude dynamics: ZYX Euler kinematics, rigid body with gyroscopic coupling, first-order-plus-time-delay actuator per axis" version="0.1.0" generationTool="fmi2-export (Rust)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="QuadrotorAttitudePlant" guid="{32a5a204-5384-5d3e-8cf1-7f9676b01441}" description="Quadrotor attitude dynamics: ZYX Euler kinematics, rigid body with gyroscopic coupling, first-order-plus-time-delay actuator per axis" version="0.1.0" generationTool="fmi2-export (Rust)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="quadrotor_attitude_plant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N.m">
@@ -142,52 +142,52 @@
       <Real unit="N.m/s"/>
     </ScalarVariable>
     <ScalarVariable name="J_x" valueReference="33" description="moment of inertia about body x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0.0" start="0.1025"/>
+      <Real unit="kg.m2" min="0.000001" max="1000.0" start="0.1025"/>
     </ScalarVariable>
     <ScalarVariable name="J_y" valueReference="34" description="moment of inertia about body y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0.0" start="0.0859"/>
+      <Real unit="kg.m2" min="0.000001" max="1000.0" start="0.0859"/>
     </ScalarVariable>
     <ScalarVariable name="J_z" valueReference="35" description="moment of inertia about body z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0.0" start="0.115"/>
+      <Real unit="kg.m2" min="0.000001" max="1000.0" start="0.115"/>
     </ScalarVariable>
     <ScalarVariable name="T_a" valueReference="36" description="actuator time constant" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" start="0.1"/>
+      <Real unit="s" min="0.0001" max="10.0" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="t_d" valueReference="37" description="actuator transport delay" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" start="0.04"/>
+      <Real unit="s" min="0.0" max="1.0" start="0.04"/>
     </ScalarVariable>
     <ScalarVariable name="phi_0" valueReference="38" description="initial phi" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="theta_0" valueReference="39" description="initial theta" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1.57" max="1.57" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="psi_0" valueReference="40" description="initial psi" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="omega_x_0" valueReference="41" description="initial body rate about x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+      <Real unit="rad/s" displayUnit="deg/s" min="-100.0" max="100.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="omega_y_0" valueReference="42" description="initial body rate about y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+      <Real unit="rad/s" displayUnit="deg/s" min="-100.0" max="100.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="omega_z_0" valueReference="43" description="initial body rate about z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+      <Real unit="rad/s" displayUnit="deg/s" min="-100.0" max="100.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="tau_x_0" valueReference="44" description="initial actuator torque about x; also the command history before the start" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" start="0.0"/>
+      <Real unit="N.m" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="tau_y_0" valueReference="45" description="initial actuator torque about y; also the command history before the start" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" start="0.0"/>
+      <Real unit="N.m" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="tau_z_0" valueReference="46" description="initial actuator torque about z; also the command history before the start" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" start="0.0"/>
+      <Real unit="N.m" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="delay_capacity" valueReference="47" description="commands the delay line holds within the last t_d (one per communication point); 40001 = t_d / 1 us + 1" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="10000000" start="40001"/>
+      <Integer min="1" max="1000000" start="40001"/>
     </ScalarVariable>
-    <ScalarVariable name="max_step" valueReference="48" description="largest RK4 sub-step inside a communication step" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" start="0.001"/>
+    <ScalarVariable name="max_step" valueReference="48" description="largest RK4 sub-step inside a communication step; a step may take at most 1000000 sub-steps (h / max_step plus one per delay breakpoint)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.000001" max="1.0" start="0.001"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

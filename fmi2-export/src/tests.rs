@@ -49,7 +49,7 @@ impl Fmi2Model for Integrator {
     fn declare(t: &mut TableBuilder) -> V {
         let u = t.real_input("u", "N.m", 0.0, "");
         let x = t.real_output("x", "rad", Dependencies::None, "");
-        let k = t.real_parameter("k", "1/s", 1.0, ParamBounds::Positive, "");
+        let k = t.real_parameter("k", "1/s", 1.0, ParamBounds::Range(1e-3, 1e3), "");
         t.enum_parameter("choice", &CHOICE, "");
         V { u, x, k }
     }
@@ -64,12 +64,7 @@ impl Fmi2Model for Integrator {
         values.set_real(v.x, self.x);
         Ok(())
     }
-    fn do_step(
-        &mut self,
-        v: &V,
-        values: &mut Values,
-        step: Step,
-    ) -> Result<(), StepError> {
+    fn do_step(&mut self, v: &V, values: &mut Values, step: Step) -> Result<(), StepError> {
         let u = values.real(v.u);
         if u > 100.0 {
             return Err(StepError::Discard("u too large".into()));
@@ -142,7 +137,11 @@ fn sets_are_checked_and_all_or_nothing() {
     let e = i
         .set("fmi2SetReal", Access::Real, &[0, 2], &[1.0, -1.0])
         .unwrap_err();
-    assert!(e.message.contains("k = -1: must be > 0"), "{}", e.message);
+    assert!(
+        e.message.contains("k = -1: must be >= 0.001"),
+        "{}",
+        e.message
+    );
     assert_eq!(i.state.values.real(0), 0.0, "u was not written either");
     assert!(i
         .set("fmi2SetReal", Access::Real, &[0], &[f64::NAN])

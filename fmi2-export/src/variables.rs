@@ -107,11 +107,10 @@ impl EnumType {
 pub enum VarType {
     Real {
         unit: Option<&'static str>,
-        /// Inclusive bounds written to the model description and enforced on set.
+        /// Inclusive bounds written to the model description and enforced on set, exactly as
+        /// written: a value the XML allows is accepted and no other.
         min: Option<f64>,
         max: Option<f64>,
-        /// Strict lower bound (`value > bound`), enforced on set; `min` is written to the XML.
-        greater_than: Option<f64>,
         start: Option<f64>,
     },
     Integer {
@@ -262,12 +261,7 @@ impl VariableTable {
     /// Returns a message naming the variable when the value is refused.
     pub fn check_value(&self, var: &Variable, value: f64) -> Result<(), String> {
         match &var.ty {
-            VarType::Real {
-                min,
-                max,
-                greater_than,
-                ..
-            } => {
+            VarType::Real { min, max, unit, .. } => {
                 if !value.is_finite()
                     && matches!(var.causality, Causality::Input | Causality::Parameter)
                 {
@@ -278,22 +272,22 @@ impl VariableTable {
                         var.causality.as_str()
                     ));
                 }
-                if let Some(g) = greater_than {
-                    if value <= *g {
-                        return Err(format!("{} = {}: must be > {}", var.name, value, g));
+                let below = min.filter(|m| value < *m).map(|m| format!(">= {}", Num(m)));
+                let above = max.filter(|m| value > *m).map(|m| format!("<= {}", Num(m)));
+                match below.or(above) {
+                    None => Ok(()),
+                    Some(rule) => {
+                        let mut msg = format!("{} = {}: must be {rule}", var.name, Num(value));
+                        if let (Some(lo), Some(hi)) = (min, max) {
+                            let _ = write!(msg, " (range {} to {}", Num(*lo), Num(*hi));
+                            if let Some(u) = unit {
+                                let _ = write!(msg, " {u}");
+                            }
+                            msg.push(')');
+                        }
+                        Err(msg)
                     }
                 }
-                if let Some(m) = min {
-                    if value < *m {
-                        return Err(format!("{} = {}: must be >= {}", var.name, value, m));
-                    }
-                }
-                if let Some(m) = max {
-                    if value > *m {
-                        return Err(format!("{} = {}: must be <= {}", var.name, value, m));
-                    }
-                }
-                Ok(())
             }
             VarType::Integer { min, max, .. } => {
                 let v = value as i32;
@@ -368,7 +362,6 @@ impl TableBuilder {
                 unit: unit_opt(unit),
                 min: None,
                 max: None,
-                greater_than: None,
                 start: Some(start),
             },
             dependencies: Dependencies::None,
@@ -393,7 +386,6 @@ impl TableBuilder {
                 unit: unit_opt(unit),
                 min: None,
                 max: None,
-                greater_than: None,
                 start: None,
             },
             dependencies: deps,
@@ -409,12 +401,15 @@ impl TableBuilder {
         bounds: ParamBounds,
         desc: &str,
     ) -> Vr {
-        let (min, greater_than) = match bounds {
+        let (min, max) = match bounds {
             ParamBounds::Any => (None, None),
-            ParamBounds::Positive => (Some(0.0), Some(0.0)),
-            ParamBounds::NonNegative => (Some(0.0), None),
-            ParamBounds::GreaterThan(g) => (Some(g), Some(g)),
-            ParamBounds::AtLeast(m) => (Some(m), None),
+            ParamBounds::Range(lo, hi) => {
+                assert!(
+                    lo <= hi && (lo..=hi).contains(&start),
+                    "parameter {name}: start {start} outside its range {lo} to {hi}"
+                );
+                (Some(lo), Some(hi))
+            }
         };
         self.push(Variable {
             name: name.into(),
@@ -425,8 +420,7 @@ impl TableBuilder {
             ty: VarType::Real {
                 unit: unit_opt(unit),
                 min,
-                max: None,
-                greater_than,
+                max,
                 start: Some(start),
             },
             dependencies: Dependencies::None,
@@ -495,18 +489,31 @@ impl TableBuilder {
     }
 }
 
-/// The range of values a Real parameter accepts.
+/// The range of values a Real parameter accepts (besides being finite). Bounds are inclusive,
+/// because the model description can only say `min <= value <= max`: a strict bound such as
+/// `J > 0` is written as the smallest value that still makes sense (`J >= 1e-6`), so the XML
+/// and the check agree exactly.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum ParamBounds {
+    /// Any finite value.
     Any,
-    /// `> 0`.
-    Positive,
-    /// `>= 0`.
-    NonNegative,
-    /// `> bound`.
-    GreaterThan(f64),
-    /// `>= bound`.
-    AtLeast(f64),
+    /// `min <= value <= max`, written as the XML's `min` and `max`.
+    Range(f64, f64),
+}
+
+/// A number for a message: plain decimals where they are short, scientific notation for the
+/// very large and very small (`{}` writes 1e300 with 301 digits).
+struct Num(f64);
+
+impl std::fmt::Display for Num {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let a = self.0.abs();
+        if a == 0.0 || !a.is_finite() || (1e-4..1e15).contains(&a) {
+            write!(f, "{}", self.0)
+        } else {
+            write!(f, "{:e}", self.0)
+        }
+    }
 }
 
 fn unit_opt(unit: &'static str) -> Option<&'static str> {
@@ -530,14 +537,24 @@ mod tests {
     #[test]
     fn value_references_are_positions_and_checks_name_the_variable() {
         let mut b = TableBuilder::new();
-        let k = b.real_parameter("k1", "1/s", 2.0, ParamBounds::Positive, "");
+        let k = b.real_parameter("k1", "1/s", 2.0, ParamBounds::Range(1e-3, 1e3), "");
         let m = b.enum_parameter("mode", &MODE, "");
         let u = b.real_input("u", "N.m", 0.0, "");
         let t = b.finish();
         assert_eq!((k, m, u), (0, 1, 2));
         assert_eq!(t.vr_of("mode"), Some(1));
         let err = t.check_value(&t.variables[0], 0.0).unwrap_err();
-        assert!(err.contains("k1") && err.contains("> 0"), "{err}");
+        assert_eq!(err, "k1 = 0: must be >= 0.001 (range 0.001 to 1000 1/s)");
+        let err = t.check_value(&t.variables[0], 1e300).unwrap_err();
+        assert!(err.starts_with("k1 = 1e300: must be <= 1000 ("), "{err}");
+        assert!(
+            t.check_value(&t.variables[0], 1e-3).is_ok(),
+            "bounds are inclusive"
+        );
+        assert!(
+            t.check_value(&t.variables[0], 1e3).is_ok(),
+            "bounds are inclusive"
+        );
         assert!(t.check_value(&t.variables[0], f64::NAN).is_err());
         assert!(t.check_value(&t.variables[2], f64::INFINITY).is_err());
         let err = t.check_value(&t.variables[1], 3.0).unwrap_err();

@@ -13,8 +13,8 @@ use fmi2_export::{
     StepError, TableBuilder, Time, Values, Vr,
 };
 use hosmdo_control::{
-    AttitudeController, AxisParams, AxisReference, CommandSample, ControlMode, ControllerParams,
-    Discretization, Evaluation, FeedbackGains, HosmdoGains, Sample, TorqueSource,
+    range, AttitudeController, AxisParams, AxisReference, CommandSample, ControlMode,
+    ControllerParams, Discretization, Evaluation, FeedbackGains, HosmdoGains, Sample, TorqueSource,
 };
 use serde::{Deserialize, Serialize};
 
@@ -157,6 +157,10 @@ fn same_bits(a: &Sample, b: &Sample) -> bool {
         x
     };
     flat(a) == flat(b)
+}
+
+fn bounds((min, max): (f64, f64)) -> ParamBounds {
+    ParamBounds::Range(min, max)
 }
 
 fn write_outputs(vars: &Vars, v: &mut Values, out: &hosmdo_control::ControllerOutputs) {
@@ -324,7 +328,7 @@ impl Fmi2Model for ControllerFmu {
                 &format!("J_{}", XYZ[i]),
                 "kg.m2",
                 d.inertia[i],
-                ParamBounds::Positive,
+                bounds(range::INERTIA),
                 &format!(
                     "moment of inertia about {} the controller is designed on",
                     XYZ[i]
@@ -335,14 +339,14 @@ impl Fmi2Model for ControllerFmu {
             "T_a",
             "s",
             d.actuator_time_constant,
-            ParamBounds::Positive,
+            bounds(range::TIME_CONSTANT),
             "actuator time constant the controller is designed on",
         );
         let t_d = t.real_parameter(
             "t_d",
             "s",
             d.actuator_delay,
-            ParamBounds::NonNegative,
+            bounds(range::DELAY),
             "actuator transport delay (used by the virtual sensor)",
         );
         let tau_0 = std::array::from_fn(|i| {
@@ -350,15 +354,15 @@ impl Fmi2Model for ControllerFmu {
                 &format!("tau_{}_0", XYZ[i]),
                 "N.m",
                 d.initial_torque[i],
-                ParamBounds::Any,
+                bounds(range::TORQUE),
                 "virtual sensor: initial torque and command history before the start",
             )
         });
         let delay_capacity = t.integer_parameter(
             "delay_capacity",
             d.delay_capacity as i32,
-            1,
-            10_000_000,
+            range::DELAY_CAPACITY.0 as i32,
+            range::DELAY_CAPACITY.1 as i32,
             "virtual sensor: commands its delay line holds within the last t_d",
         );
         let p = AxisParams::PAPER;
@@ -370,17 +374,13 @@ impl Fmi2Model for ControllerFmu {
             let ax = AXES[a];
             let fb = [p.feedback.k1, p.feedback.k2, p.feedback.k3];
             for i in 0..3 {
-                let bounds = if i < 2 {
-                    ParamBounds::Positive
-                } else {
-                    // k3 > -1/T_a is checked at initialization, where T_a is known.
-                    ParamBounds::Any
-                };
+                // k3 > -1/T_a as well, judged by check_parameters with T_a.
+                let r = [range::POLE_GAIN, range::POLE_GAIN, range::K3][i];
                 k[a][i] = t.real_parameter(
                     &format!("{ax}.k{}", i + 1),
                     "1/s",
                     fb[i],
-                    bounds,
+                    bounds(r),
                     &format!("{ax}: feedback gain k{}", i + 1),
                 );
             }
@@ -395,7 +395,7 @@ impl Fmi2Model for ControllerFmu {
                     &format!("{ax}.hosmdo1.beta{i}"),
                     "",
                     *b,
-                    ParamBounds::Positive,
+                    bounds(range::BETA),
                     &format!("{ax}: HOSMDO1 (f1) gain beta{i}, magnitude"),
                 );
             }
@@ -405,7 +405,7 @@ impl Fmi2Model for ControllerFmu {
                     &format!("{ax}.hosmdo2.beta{i}"),
                     "",
                     *b,
-                    ParamBounds::Positive,
+                    bounds(range::BETA),
                     &format!("{ax}: HOSMDO2 (f2) gain beta{i}, magnitude"),
                 );
             }
@@ -415,7 +415,7 @@ impl Fmi2Model for ControllerFmu {
                     &format!("{ax}.hosmdo3.beta{i}"),
                     "",
                     *b,
-                    ParamBounds::Positive,
+                    bounds(range::BETA),
                     &format!("{ax}: HOSMDO3 (f3) gain beta{i}, magnitude"),
                 );
             }
@@ -424,7 +424,7 @@ impl Fmi2Model for ControllerFmu {
             "u_max",
             "N.m",
             0.0,
-            ParamBounds::NonNegative,
+            bounds(range::COMMAND_LIMIT),
             "command saturation per axis; 0 means none",
         );
         Vars {
@@ -484,12 +484,7 @@ impl Fmi2Model for ControllerFmu {
         Ok(())
     }
 
-    fn do_step(
-        &mut self,
-        vars: &Vars,
-        v: &mut Values,
-        step: Step,
-    ) -> Result<(), StepError> {
+    fn do_step(&mut self, vars: &Vars, v: &mut Values, step: Step) -> Result<(), StepError> {
         let e = self
             .evaluation(vars, v, step.start)
             .map_err(StepError::Error)?;
@@ -509,6 +504,86 @@ impl Fmi2Model for ControllerFmu {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use fmi2_export::variables::VarType;
+    use fmi2_export::VariableTable;
+
+    fn setup() -> (Vars, VariableTable, Values) {
+        let mut b = TableBuilder::new();
+        let vars = ControllerFmu::declare(&mut b);
+        let table = b.finish();
+        let values = Values::new(table.start_values());
+        (vars, table, values)
+    }
+
+    fn ms_step(k: i64) -> Step {
+        Step {
+            start: Time(k * 1_000_000),
+            end: Time((k + 1) * 1_000_000),
+        }
+    }
+
+    /// Plausible measurements and reference for step k.
+    fn set_sane_inputs(vars: &Vars, v: &mut Values, k: i64) {
+        let t = k as f64 * 1e-3;
+        for a in 0..3 {
+            v.set_real(vars.attitude[a], 0.1 * (t + a as f64).sin());
+            v.set_real(vars.rates[a], 0.2 * (t - a as f64).cos());
+            v.set_real(vars.torque[a], 0.01 * a as f64);
+            v.set_real(vars.reference[a][0], 0.3);
+            v.set_real(vars.reference[a][1], 0.1);
+        }
+    }
+
+    #[test]
+    fn every_value_a_set_accepts_leaves_every_later_call_working() {
+        let (vars, table, start) = setup();
+        let hostile = [1e10, 1e300, -1e300, 1e-300, -1e-300, 0.0, -5.0];
+        let mut tried = 0;
+        for (vr, var) in table.variables.iter().enumerate() {
+            let VarType::Real {
+                min: Some(min),
+                max: Some(max),
+                ..
+            } = var.ty
+            else {
+                continue;
+            };
+            for value in hostile.into_iter().chain([min, max]) {
+                let mut v = start.clone();
+                v.set_real(vr, value);
+                let set_ok = table.check_value(var, value).is_ok()
+                    && ControllerFmu::check_parameters(&vars, &v).is_ok();
+                assert_eq!(
+                    set_ok,
+                    (min..=max).contains(&value) && !(var.name.ends_with(".k3") && value <= -10.0),
+                    "{} = {value}",
+                    var.name
+                );
+                if !set_ok {
+                    continue;
+                }
+                for (discretization, source) in [(1.0, 1.0), (2.0, 2.0), (3.0, 1.0)] {
+                    tried += 1;
+                    let mut v = v.clone();
+                    v.set_real(vars.discretization, discretization);
+                    v.set_real(vars.torque_source, source);
+                    let what = format!("{} = {value}, discretization {discretization}", var.name);
+                    let mut c = ControllerFmu::instantiate(&vars, &v, Time::ZERO).expect(&what);
+                    for k in 0..3 {
+                        set_sane_inputs(&vars, &mut v, k);
+                        let point = Point {
+                            time: ms_step(k).start,
+                            inputs_set: true,
+                        };
+                        c.calculate_outputs(&vars, &mut v, point).expect(&what);
+                        assert!(v.real(vars.u[0]).is_finite(), "{what}");
+                        c.do_step(&vars, &mut v, ms_step(k)).expect(&what);
+                    }
+                }
+            }
+        }
+        assert!(tried > 300, "{tried}");
+    }
 
     #[test]
     fn model_description_is_current() {

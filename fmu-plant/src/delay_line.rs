@@ -6,13 +6,14 @@
 //!
 //! Storage is allocated once, at construction (and when a snapshot is cloned or deserialized),
 //! and never in a step: `VecDeque` only grows when full, and the plant refuses a step that would
-//! make it full before it pushes.
+//! make it full before it pushes. `clone_from` into a line of the same capacity allocates
+//! nothing. The serialized form holds only the stored commands, not the unused capacity.
 
 use std::collections::VecDeque;
 
 use serde::{Deserialize, Serialize};
 
-use crate::physics::PlantError;
+use crate::physics::{range, PlantError};
 
 /// One recorded command: `u` (N m per axis) held from `tick` on.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -31,10 +32,10 @@ pub struct InForce {
 
 /// Ring buffer of commands with a fixed capacity (`delay_capacity`).
 ///
-/// Invariants: ticks strictly increase; `entries.len() <= capacity`; the allocation holds at
-/// least `capacity` entries. `Clone` and `Deserialize` are written to keep the last one (a
-/// derived `Clone` of a `VecDeque` shrinks the allocation to the length, and a restored FMU
-/// state would then allocate in its next step).
+/// Invariants ([`Self::check`]): ticks strictly increase; `entries.len() <= capacity`; the
+/// allocation holds at least `capacity` entries. `Clone` and `Deserialize` are written to keep the
+/// last one (a derived `Clone` of a `VecDeque` shrinks the allocation to the length, and a
+/// restored FMU state would then allocate in its next step).
 #[derive(Debug, PartialEq, Serialize, Deserialize)]
 #[serde(try_from = "DelayLineRepr")]
 pub struct ActuatorDelayLine {
@@ -43,8 +44,9 @@ pub struct ActuatorDelayLine {
     entries: VecDeque<Command>,
 }
 
-/// The serialized form, identical in shape to [`ActuatorDelayLine`]; checked and re-reserved on
-/// the way in.
+/// The serialized form, identical in shape to [`ActuatorDelayLine`]; re-reserved on the way in.
+/// Only what cannot be allocated is refused here: the decoder would drop any message, so the
+/// invariants are judged by [`ActuatorDelayLine::check`], which names what is wrong.
 #[derive(Deserialize)]
 #[serde(rename = "ActuatorDelayLine")]
 struct DelayLineRepr {
@@ -57,22 +59,15 @@ impl TryFrom<DelayLineRepr> for ActuatorDelayLine {
     type Error = String;
 
     fn try_from(r: DelayLineRepr) -> Result<Self, String> {
-        if r.capacity == 0 || r.entries.len() > r.capacity {
+        let mut entries = r.entries;
+        let max = range::DELAY_CAPACITY.1 as usize;
+        if r.capacity > max {
             return Err(format!(
-                "corrupt delay line: {} entries for delay_capacity = {}",
-                r.entries.len(),
+                "delay line of {} entries (at most {max})",
                 r.capacity
             ));
         }
-        if r.entries
-            .iter()
-            .zip(r.entries.iter().skip(1))
-            .any(|(a, b)| a.tick >= b.tick)
-        {
-            return Err("corrupt delay line: command ticks do not increase".to_string());
-        }
-        let mut entries = r.entries;
-        let more = r.capacity - entries.len();
+        let more = r.capacity.saturating_sub(entries.len());
         entries.try_reserve_exact(more).map_err(|_| {
             format!(
                 "cannot allocate the delay line (delay_capacity = {})",
@@ -113,11 +108,13 @@ impl ActuatorDelayLine {
     /// An empty history with room for `capacity` commands; `initial` is the command in force
     /// before the first one (the actuator at rest).
     pub fn new(capacity: usize, initial: [f64; 3]) -> Result<Self, PlantError> {
-        if capacity == 0 {
+        let (min, max) = range::DELAY_CAPACITY;
+        if !(min as usize..=max as usize).contains(&capacity) {
             return Err(PlantError::InvalidParameter {
                 name: "delay_capacity",
-                value: 0.0,
-                requirement: "must be >= 1",
+                value: capacity as f64,
+                min: min.into(),
+                max: max.into(),
             });
         }
         let mut entries = VecDeque::new();
@@ -129,6 +126,35 @@ impl ActuatorDelayLine {
             initial,
             entries,
         })
+    }
+
+    /// Whether the invariants hold, for a line that may come from foreign bytes: `capacity`
+    /// commands fit the allocation, at most `capacity` are stored, their ticks strictly increase
+    /// and are not after `now`, and every command is finite. The error says what is wrong.
+    pub fn check(&self, now: i64) -> Result<(), String> {
+        if self.entries.len() > self.capacity || self.entries.capacity() < self.capacity {
+            return Err(format!(
+                "the delay line holds {} commands for delay_capacity = {}",
+                self.entries.len(),
+                self.capacity
+            ));
+        }
+        let increasing = self
+            .entries
+            .iter()
+            .zip(self.entries.iter().skip(1))
+            .all(|(a, b)| a.tick < b.tick);
+        if !increasing {
+            return Err("the delay line's command times do not increase".into());
+        }
+        if self.entries.back().is_some_and(|c| c.tick > now) {
+            return Err("the delay line holds a command recorded after the plant's time".into());
+        }
+        let finite = |u: &[f64; 3]| u.iter().all(|x| x.is_finite());
+        if !finite(&self.initial) || !self.entries.iter().all(|c| finite(&c.u)) {
+            return Err("the delay line holds a non-finite command".into());
+        }
+        Ok(())
     }
 
     /// `delay_capacity`: how many commands the line can hold.
@@ -212,6 +238,15 @@ impl ActuatorDelayLine {
         self.entries
             .partition_point(|c| c.tick <= s)
             .saturating_sub(1)
+    }
+
+    /// How many commands of the history extended by `pending` start to be held strictly between
+    /// `s0` and `s1`: the breakpoints of the delayed command over a step, two binary searches.
+    pub(crate) fn changes_between(&self, s0: i64, s1: i64, pending: &Command) -> usize {
+        let n = self.effective_len(pending);
+        let first = self.entries.partition_point(|c| c.tick <= s0);
+        let end = self.entries.partition_point(|c| c.tick < s1).min(n);
+        end.saturating_sub(first) + usize::from(s0 < pending.tick && pending.tick < s1)
     }
 
     /// How many commands the history extended by `pending` must hold to answer every query at
@@ -376,19 +411,69 @@ mod tests {
         let back = ActuatorDelayLine::try_from(r).unwrap();
         assert_eq!(back, d);
         assert!(back.entries.capacity() >= 1000);
-        let bad = DelayLineRepr {
-            capacity: 1,
+        let huge = DelayLineRepr {
+            capacity: usize::MAX,
             initial: REST,
-            entries: VecDeque::from(vec![cmd(0, U1), cmd(1, U1)]),
+            entries: VecDeque::new(),
         };
-        assert!(ActuatorDelayLine::try_from(bad)
-            .unwrap_err()
-            .contains("delay_capacity"));
+        assert!(ActuatorDelayLine::try_from(huge).is_err());
     }
 
     #[test]
-    fn zero_capacity_is_refused_by_name() {
-        let e = ActuatorDelayLine::new(0, REST).unwrap_err();
-        assert!(e.to_string().contains("delay_capacity"), "{e}");
+    fn check_names_what_is_wrong_with_a_foreign_line() {
+        let line = |capacity, entries: Vec<Command>| {
+            ActuatorDelayLine::try_from(DelayLineRepr {
+                capacity,
+                initial: REST,
+                entries: VecDeque::from(entries),
+            })
+            .unwrap()
+        };
+        assert_eq!(line(3, vec![cmd(0, U1), cmd(5, U2)]).check(5), Ok(()));
+        let cases = [
+            (
+                line(1, vec![cmd(0, U1), cmd(1, U1)]),
+                "2 commands for delay_capacity = 1",
+            ),
+            (
+                line(3, vec![cmd(5, U1), cmd(5, U2)]),
+                "times do not increase",
+            ),
+            (
+                line(3, vec![cmd(0, U1), cmd(9, U2)]),
+                "after the plant's time",
+            ),
+            (
+                line(3, vec![cmd(0, [0.0, f64::NAN, 0.0])]),
+                "non-finite command",
+            ),
+        ];
+        for (l, what) in cases {
+            let e = l.check(5).unwrap_err();
+            assert!(e.contains(what), "{e}");
+        }
+    }
+
+    #[test]
+    fn changes_between_counts_the_breakpoints_strictly_inside() {
+        let mut d = ActuatorDelayLine::new(8, REST).unwrap();
+        for k in 0..5 {
+            d.commit(cmd(10 * k, U1), -1);
+        }
+        let p = cmd(50, U2);
+        assert_eq!(d.changes_between(0, 40, &p), 3, "10, 20, 30");
+        assert_eq!(d.changes_between(-1, 41, &p), 5);
+        assert_eq!(d.changes_between(35, 60, &p), 2, "40 and the pending 50");
+        assert_eq!(d.changes_between(35, 50, &p), 1);
+        // A pending command at the last stored tick replaces it: counted once.
+        assert_eq!(d.changes_between(35, 60, &cmd(40, U2)), 1);
+    }
+
+    #[test]
+    fn capacity_outside_its_range_is_refused_by_name() {
+        for capacity in [0, 1_000_001] {
+            let e = ActuatorDelayLine::new(capacity, REST).unwrap_err();
+            assert!(e.to_string().contains("delay_capacity"), "{e}");
+        }
     }
 }

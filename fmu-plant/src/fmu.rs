@@ -7,7 +7,9 @@ use fmi2_export::{
 };
 use serde::{Deserialize, Serialize};
 
-use crate::physics::{PlantError, PlantParams, QuadrotorPlant, DEFAULT_MAX_STEP};
+use crate::physics::{
+    range, PlantError, PlantParams, QuadrotorPlant, DEFAULT_MAX_STEP, MAX_SUBSTEPS_PER_STEP,
+};
 
 const AXES: [&str; 3] = ["x", "y", "z"];
 
@@ -34,14 +36,58 @@ pub struct Vars {
     max_step: Vr,
 }
 
-#[derive(Clone, Debug, Serialize, Deserialize)]
+#[derive(Debug, Serialize, Deserialize)]
 pub struct PlantFmu {
     plant: QuadrotorPlant,
+}
+
+impl Clone for PlantFmu {
+    fn clone(&self) -> Self {
+        PlantFmu {
+            plant: self.plant.clone(),
+        }
+    }
+
+    /// Forwarded so that `fmi2SetFMUstate` into an instance of the same `delay_capacity`
+    /// reuses its delay line instead of allocating one.
+    fn clone_from(&mut self, source: &Self) {
+        self.plant.clone_from(&source.plant);
+    }
 }
 
 fn each(f: impl FnMut(usize) -> Vr) -> [Vr; 3] {
     let mut f = f;
     [f(0), f(1), f(2)]
+}
+
+fn bounds((min, max): (f64, f64)) -> ParamBounds {
+    ParamBounds::Range(min, max)
+}
+
+/// The plant's parameters as the variables hold them.
+fn plant_params(vars: &Vars, v: &Values) -> PlantParams {
+    let [j_x, j_y, j_z] = v.real3(&vars.j);
+    let [phi_0, theta_0, psi_0] = v.real3(&vars.attitude_0);
+    let [omega_x_0, omega_y_0, omega_z_0] = v.real3(&vars.omega_0);
+    let [tau_x_0, tau_y_0, tau_z_0] = v.real3(&vars.tau_0);
+    PlantParams {
+        j_x,
+        j_y,
+        j_z,
+        t_a: v.real(vars.t_a),
+        t_d: v.real(vars.t_d),
+        phi_0,
+        theta_0,
+        psi_0,
+        omega_x_0,
+        omega_y_0,
+        omega_z_0,
+        tau_x_0,
+        tau_y_0,
+        tau_z_0,
+        max_step: v.real(vars.max_step),
+        delay_capacity: v.integer(vars.delay_capacity),
+    }
 }
 
 impl Fmi2Model for PlantFmu {
@@ -163,7 +209,7 @@ impl Fmi2Model for PlantFmu {
                 &format!("J_{}", AXES[i]),
                 "kg.m2",
                 j_default[i],
-                ParamBounds::Positive,
+                bounds(range::INERTIA),
                 &format!("moment of inertia about body {}", AXES[i]),
             )
         });
@@ -171,23 +217,24 @@ impl Fmi2Model for PlantFmu {
             "T_a",
             "s",
             d.t_a,
-            ParamBounds::Positive,
+            bounds(range::TIME_CONSTANT),
             "actuator time constant",
         );
         let t_d = t.real_parameter(
             "t_d",
             "s",
             d.t_d,
-            ParamBounds::NonNegative,
+            bounds(range::DELAY),
             "actuator transport delay",
         );
         let attitude_0 = each(|i| {
             let n = ["phi", "theta", "psi"][i];
+            let r = [range::ANGLE, range::PITCH, range::ANGLE][i];
             t.real_parameter(
                 &format!("{n}_0"),
                 "rad",
                 0.0,
-                ParamBounds::Any,
+                bounds(r),
                 &format!("initial {n}"),
             )
         });
@@ -196,7 +243,7 @@ impl Fmi2Model for PlantFmu {
                 &format!("omega_{}_0", AXES[i]),
                 "rad/s",
                 0.0,
-                ParamBounds::Any,
+                bounds(range::RATE),
                 &format!("initial body rate about {}", AXES[i]),
             )
         });
@@ -205,7 +252,7 @@ impl Fmi2Model for PlantFmu {
                 &format!("tau_{}_0", AXES[i]),
                 "N.m",
                 0.0,
-                ParamBounds::Any,
+                bounds(range::TORQUE),
                 &format!(
                     "initial actuator torque about {}; also the command history before the start",
                     AXES[i]
@@ -215,8 +262,8 @@ impl Fmi2Model for PlantFmu {
         let delay_capacity = t.integer_parameter(
             "delay_capacity",
             d.delay_capacity,
-            1,
-            10_000_000,
+            range::DELAY_CAPACITY.0,
+            range::DELAY_CAPACITY.1,
             "commands the delay line holds within the last t_d (one per communication point); \
              40001 = t_d / 1 us + 1",
         );
@@ -224,8 +271,11 @@ impl Fmi2Model for PlantFmu {
             "max_step",
             "s",
             DEFAULT_MAX_STEP,
-            ParamBounds::Positive,
-            "largest RK4 sub-step inside a communication step",
+            bounds(range::MAX_STEP),
+            &format!(
+                "largest RK4 sub-step inside a communication step; a step may take at most \
+                 {MAX_SUBSTEPS_PER_STEP} sub-steps (h / max_step plus one per delay breakpoint)"
+            ),
         );
         Vars {
             u,
@@ -251,28 +301,7 @@ impl Fmi2Model for PlantFmu {
     }
 
     fn instantiate(vars: &Vars, v: &Values, start: Time) -> Result<Self, String> {
-        let [j_x, j_y, j_z] = v.real3(&vars.j);
-        let [phi_0, theta_0, psi_0] = v.real3(&vars.attitude_0);
-        let [omega_x_0, omega_y_0, omega_z_0] = v.real3(&vars.omega_0);
-        let [tau_x_0, tau_y_0, tau_z_0] = v.real3(&vars.tau_0);
-        let params = PlantParams {
-            j_x,
-            j_y,
-            j_z,
-            t_a: v.real(vars.t_a),
-            t_d: v.real(vars.t_d),
-            phi_0,
-            theta_0,
-            psi_0,
-            omega_x_0,
-            omega_y_0,
-            omega_z_0,
-            tau_x_0,
-            tau_y_0,
-            tau_z_0,
-            max_step: v.real(vars.max_step),
-            delay_capacity: v.integer(vars.delay_capacity),
-        };
+        let params = plant_params(vars, v);
         let plant = QuadrotorPlant::new(params, start.ticks()).map_err(|e| e.to_string())?;
         Ok(PlantFmu { plant })
     }
@@ -287,7 +316,10 @@ impl Fmi2Model for PlantFmu {
         v.set_real3(&vars.attitude, [x[0], x[1], x[2]]);
         v.set_real3(&vars.omega, [x[3], x[4], x[5]]);
         v.set_real3(&vars.tau, [x[6], x[7], x[8]]);
-        let truth = self.plant.truth(v.real3(&vars.u), v.real3(&vars.d_tau));
+        let truth = self
+            .plant
+            .checked_truth(v.real3(&vars.u), v.real3(&vars.d_tau))
+            .map_err(|e| e.to_string())?;
         v.set_real3(&vars.f1, truth.f1);
         v.set_real3(&vars.f2, truth.f2);
         v.set_real3(&vars.f3, truth.f3);
@@ -297,12 +329,7 @@ impl Fmi2Model for PlantFmu {
         Ok(())
     }
 
-    fn do_step(
-        &mut self,
-        vars: &Vars,
-        v: &mut Values,
-        step: Step,
-    ) -> Result<(), StepError> {
+    fn do_step(&mut self, vars: &Vars, v: &mut Values, step: Step) -> Result<(), StepError> {
         let u = v.real3(&vars.u);
         let d = v.real3(&vars.d_tau);
         let h = step.end.ticks() - step.start.ticks();
@@ -314,14 +341,90 @@ impl Fmi2Model for PlantFmu {
                 PlantError::GimbalLock { .. } | PlantError::NonFiniteState { .. } => {
                     StepError::Discard(e.to_string())
                 }
+                // Judged before anything changed, on the step's size alone: the same instance
+                // takes a shorter step (or a larger delay_capacity after a reset).
+                PlantError::TooMuchWork { .. } | PlantError::DelayCapacityExceeded { .. } => {
+                    StepError::Refused(e.to_string())
+                }
                 _ => StepError::Error(e.to_string()),
             })
+    }
+
+    fn validate_restored(&self, vars: &Vars, v: &Values) -> Result<(), String> {
+        self.plant.check_restored(&plant_params(vars, v))
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    use fmi2_export::VariableTable;
+
+    fn setup() -> (Vars, VariableTable, Values) {
+        let mut b = TableBuilder::new();
+        let vars = PlantFmu::declare(&mut b);
+        let table = b.finish();
+        let values = Values::new(table.start_values());
+        (vars, table, values)
+    }
+
+    #[test]
+    fn the_table_declares_exactly_the_ranges_the_plant_accepts() {
+        let (vars, table, start) = setup();
+        let mut reals = 0;
+        for (vr, var) in table.variables.iter().enumerate() {
+            let fmi2_export::variables::VarType::Real {
+                min: Some(min),
+                max: Some(max),
+                ..
+            } = var.ty
+            else {
+                continue;
+            };
+            reals += 1;
+            for (value, inside) in [
+                (min, true),
+                (max, true),
+                (min - (min.abs() * 1e-9).max(1e-12), false),
+                (max + (max.abs() * 1e-9).max(1e-12), false),
+            ] {
+                let mut v = start.clone();
+                v.set_real(vr, value);
+                let table_says = table.check_value(var, value);
+                let plant_says = PlantFmu::instantiate(&vars, &v, Time::ZERO).map(|_| ());
+                assert_eq!(table_says.is_ok(), inside, "{}: {table_says:?}", var.name);
+                assert_eq!(plant_says.is_ok(), inside, "{}: {plant_says:?}", var.name);
+                if let Err(e) = table_says {
+                    assert!(e.starts_with(&format!("{} = ", var.name)) && e.contains("range"));
+                }
+            }
+        }
+        assert_eq!(reals, 15, "every Real parameter has a range");
+    }
+
+    #[test]
+    fn an_oversized_step_is_refused_and_the_instance_goes_on() {
+        let (vars, _, mut v) = setup();
+        let mut plant = PlantFmu::instantiate(&vars, &v, Time::ZERO).unwrap();
+        let huge = Step {
+            start: Time::ZERO,
+            end: Time::from_seconds(1e4).unwrap(),
+        };
+        let Err(StepError::Refused(msg)) = plant.do_step(&vars, &mut v, huge) else {
+            panic!("not refused")
+        };
+        assert!(
+            msg.contains("10000001 RK4 sub-steps") && msg.contains("split"),
+            "{msg}"
+        );
+        let ms = Step {
+            start: Time::ZERO,
+            end: Time::from_seconds(1e-3).unwrap(),
+        };
+        plant.do_step(&vars, &mut v, ms).unwrap();
+        assert_eq!(plant.validate_restored(&vars, &v), Ok(()));
+    }
 
     #[test]
     fn model_description_is_current() {

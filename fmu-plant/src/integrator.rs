@@ -48,9 +48,25 @@ pub(crate) fn integrate_piece(
     let t0_s = physics::ticks_to_seconds(t0);
     for i in 0..n {
         let time_s = t0_s + i as f64 * dt;
-        rk4_substep(x, dt, g_half, g_full, m, u, d, time_s)?;
+        rk4_substep(x, dt, g_half, g_full, m, u, d, time_s).map_err(|e| match e {
+            PlantError::NonFiniteState { time_s, .. } => PlantError::NonFiniteState {
+                time_s,
+                u_delayed: u,
+                d_tau: d,
+            },
+            other => other,
+        })?;
     }
     Ok(())
+}
+
+/// A non-finite stage at `time_s`; [`integrate_piece`] fills in the inputs held over the piece.
+fn non_finite(time_s: f64) -> PlantError {
+    PlantError::NonFiniteState {
+        time_s,
+        u_delayed: [0.0; 3],
+        d_tau: [0.0; 3],
+    }
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -95,7 +111,7 @@ fn axpy(y: &[f64; 6], a: f64, k: &[f64; 6]) -> [f64; 6] {
 #[inline]
 fn check(y: &[f64; 6], sign0: f64, time_s: f64) -> Result<(f64, f64), PlantError> {
     if !y.iter().all(|v| v.is_finite()) {
-        return Err(PlantError::NonFiniteState { time_s });
+        return Err(non_finite(time_s));
     }
     let (st, ct) = y[1].sin_cos();
     if ct.abs() < GIMBAL_COS_MIN || ct.signum() != sign0 {
@@ -132,7 +148,7 @@ fn rates(
     let a = physics::body_accel(m.j, w, *tau, d);
     let k = [e[0], e[1], e[2], a[0], a[1], a[2]];
     if !k.iter().all(|v| v.is_finite()) {
-        return Err(PlantError::NonFiniteState { time_s });
+        return Err(non_finite(time_s));
     }
     Ok(k)
 }
@@ -193,7 +209,15 @@ mod tests {
         };
         // The gyroscopic product overflows in the first stage.
         let mut x = [0.0, 0.0, 0.0, 1e200, 1e200, 0.0, 0.0, 0.0, 0.0];
-        let e = integrate_piece(&mut x, 0, 1_000_000, &m, [0.0; 3], [0.0; 3]).unwrap_err();
-        assert!(matches!(e, PlantError::NonFiniteState { .. }), "{e:?}");
+        let d = [0.0, 0.0, 1e-3];
+        let e = integrate_piece(&mut x, 0, 1_000_000, &m, [0.5; 3], d).unwrap_err();
+        assert_eq!(
+            e,
+            PlantError::NonFiniteState {
+                time_s: 0.0,
+                u_delayed: [0.5; 3],
+                d_tau: d
+            }
+        );
     }
 }

@@ -44,8 +44,43 @@ pub const GIMBAL_NEAR_COS: f64 = 0.1;
 /// per 1 ms sub-step.
 pub const GIMBAL_MAX_TURN: f64 = 0.05;
 
-/// Largest |t_d| in seconds accepted, so that `t + t_d` never overflows the tick range.
-const MAX_DELAY_SECONDS: f64 = 1e9;
+/// Inclusive ranges of the parameters, `(min, max)`. The variable table (hence the model
+/// description and the FMI set checks) and [`PlantParams::validate`] use these same numbers, so a
+/// value the XML allows is accepted and every later call on it works: no product of the rates,
+/// inertias and torques in these ranges overflows, and every t + t_d stays far inside the tick
+/// range.
+pub mod range {
+    use std::f64::consts::PI;
+
+    /// `J_*` (kg m^2): a 30 g micro drone has ~1e-5, a heavy-lift octocopter ~10.
+    pub const INERTIA: (f64, f64) = (1e-6, 1e3);
+    /// `T_a` (s): a motor and propeller spin up in 10-100 ms; 0.1 ms is an ideal actuator.
+    pub const TIME_CONSTANT: (f64, f64) = (1e-4, 10.0);
+    /// `t_d` (s): ESC and bus latencies are milliseconds; 1 s covers a remote link.
+    pub const DELAY: (f64, f64) = (0.0, 1.0);
+    /// `phi_0`, `psi_0` (rad): the Euler angles' own range.
+    pub const ANGLE: (f64, f64) = (-PI, PI);
+    /// `theta_0` (rad): +-89.95 deg, |cos(theta_0)| >= 8e-4, clear of the gimbal-lock bound
+    /// [`super::GIMBAL_COS_MIN`].
+    pub const PITCH: (f64, f64) = (-1.57, 1.57);
+    /// `omega_*_0` (rad/s): gyros saturate at ~35 rad/s (2000 deg/s); a flip peaks near 20.
+    pub const RATE: (f64, f64) = (-100.0, 100.0);
+    /// `tau_*_0` (N m): arm length times thrust of the largest multirotors, with margin.
+    pub const TORQUE: (f64, f64) = (-1e3, 1e3);
+    /// `max_step` (s): below 1 us rounding dominates; above 1 s RK4 says nothing about attitude.
+    pub const MAX_STEP: (f64, f64) = (1e-6, 1.0);
+    /// `delay_capacity`: t_d = 1 s at 1 us steps; 32 MB of commands at most.
+    pub const DELAY_CAPACITY: (i32, i32) = (1, 1_000_000);
+}
+
+/// The most integration sub-steps one communication step may take: `ceil(h / max_step)` plus
+/// one for every delay breakpoint inside the step (each starts a new piece). About 0.1 s of
+/// work on a 2019 laptop core; a step that needs more is refused before anything changes.
+pub const MAX_SUBSTEPS_PER_STEP: u64 = 1_000_000;
+
+/// Largest |seconds| [`seconds_to_ticks`] converts: every sum of two such times stays far inside
+/// the i64 tick range.
+const MAX_TICK_SECONDS: f64 = 1e9;
 
 /// Seconds of a tick count (nearest double to ticks / 1e9).
 #[inline]
@@ -56,7 +91,7 @@ pub fn ticks_to_seconds(t: i64) -> f64 {
 /// Nearest tick to `seconds`; `None` when not finite or |seconds| > 1e9 (about 31 years), which
 /// keeps every sum of two times far inside the i64 tick range.
 pub fn seconds_to_ticks(seconds: f64) -> Option<i64> {
-    if !seconds.is_finite() || seconds.abs() > MAX_DELAY_SECONDS {
+    if !seconds.is_finite() || seconds.abs() > MAX_TICK_SECONDS {
         return None;
     }
     Some((seconds * TICKS_PER_SECOND as f64).round() as i64)
@@ -148,58 +183,49 @@ impl PlantParams {
         seconds_to_ticks(self.t_d).unwrap_or(0)
     }
 
-    /// Checks every parameter; the error names the first offending FMU parameter.
+    /// The Real parameters by FMU name, with their ranges.
+    fn fields(&self) -> [(&'static str, f64, (f64, f64)); 15] {
+        [
+            ("J_x", self.j_x, range::INERTIA),
+            ("J_y", self.j_y, range::INERTIA),
+            ("J_z", self.j_z, range::INERTIA),
+            ("T_a", self.t_a, range::TIME_CONSTANT),
+            ("t_d", self.t_d, range::DELAY),
+            ("phi_0", self.phi_0, range::ANGLE),
+            ("theta_0", self.theta_0, range::PITCH),
+            ("psi_0", self.psi_0, range::ANGLE),
+            ("omega_x_0", self.omega_x_0, range::RATE),
+            ("omega_y_0", self.omega_y_0, range::RATE),
+            ("omega_z_0", self.omega_z_0, range::RATE),
+            ("tau_x_0", self.tau_x_0, range::TORQUE),
+            ("tau_y_0", self.tau_y_0, range::TORQUE),
+            ("tau_z_0", self.tau_z_0, range::TORQUE),
+            ("max_step", self.max_step, range::MAX_STEP),
+        ]
+    }
+
+    /// Checks every parameter against its [`range`]; the error names the first offending FMU
+    /// parameter.
     pub fn validate(&self) -> Result<(), PlantError> {
-        let bad = |name, value, requirement| {
-            Err(PlantError::InvalidParameter {
-                name,
-                value,
-                requirement,
-            })
-        };
-        let positive = [
-            ("J_x", self.j_x),
-            ("J_y", self.j_y),
-            ("J_z", self.j_z),
-            ("T_a", self.t_a),
-            ("max_step", self.max_step),
-        ];
-        for (name, v) in positive {
-            if !(v.is_finite() && v > 0.0) {
-                return bad(name, v, "must be finite and > 0");
+        for (name, value, (min, max)) in self.fields() {
+            // NaN fails both comparisons, so it is refused too.
+            if !(value >= min && value <= max) {
+                return Err(PlantError::InvalidParameter {
+                    name,
+                    value,
+                    min,
+                    max,
+                });
             }
         }
-        if !(self.t_d.is_finite() && self.t_d >= 0.0) {
-            return bad("t_d", self.t_d, "must be finite and >= 0");
-        }
-        if self.t_d > MAX_DELAY_SECONDS {
-            return bad("t_d", self.t_d, "must be <= 1e9 s");
-        }
-        let finite = [
-            ("phi_0", self.phi_0),
-            ("theta_0", self.theta_0),
-            ("psi_0", self.psi_0),
-            ("omega_x_0", self.omega_x_0),
-            ("omega_y_0", self.omega_y_0),
-            ("omega_z_0", self.omega_z_0),
-            ("tau_x_0", self.tau_x_0),
-            ("tau_y_0", self.tau_y_0),
-            ("tau_z_0", self.tau_z_0),
-        ];
-        for (name, v) in finite {
-            if !v.is_finite() {
-                return bad(name, v, "must be finite");
-            }
-        }
-        if self.theta_0.cos().abs() < GIMBAL_COS_MIN {
-            return bad(
-                "theta_0",
-                self.theta_0,
-                "must keep |cos(theta_0)| >= 1e-6 (ZYX Euler angles are singular at +-90 deg)",
-            );
-        }
-        if self.delay_capacity < 1 {
-            return bad("delay_capacity", self.delay_capacity as f64, "must be >= 1");
+        let (min, max) = range::DELAY_CAPACITY;
+        if !(min..=max).contains(&self.delay_capacity) {
+            return Err(PlantError::InvalidParameter {
+                name: "delay_capacity",
+                value: self.delay_capacity.into(),
+                min: min.into(),
+                max: max.into(),
+            });
         }
         Ok(())
     }
@@ -208,11 +234,12 @@ impl PlantParams {
 /// Why the plant refused to be built or to take a step. A refused step changes nothing.
 #[derive(Clone, Debug, PartialEq)]
 pub enum PlantError {
-    /// A parameter outside its meaning; `name` is the FMU parameter.
+    /// A parameter outside its inclusive range `min ..= max`; `name` is the FMU parameter.
     InvalidParameter {
         name: &'static str,
         value: f64,
-        requirement: &'static str,
+        min: f64,
+        max: f64,
     },
     /// The delay line cannot be allocated.
     DelayLineAllocation { capacity: usize },
@@ -225,8 +252,28 @@ pub enum PlantError {
     },
     /// theta at or too near +-90 deg: [`GIMBAL_COS_MIN`], a crossing, or [`GIMBAL_MAX_TURN`].
     GimbalLock { time_s: f64, theta: f64 },
-    /// The integration produced a non-finite value (rates too large for the sub-step).
-    NonFiniteState { time_s: f64 },
+    /// The integration produced a non-finite value: inputs too large for the rigid-body
+    /// equations, or rates too large for the sub-step.
+    NonFiniteState {
+        time_s: f64,
+        /// The delayed command u(t - t_d) and the disturbance held over the piece (N m).
+        u_delayed: [f64; 3],
+        d_tau: [f64; 3],
+    },
+    /// A truth output is not finite for the current inputs (finite, but too large).
+    NonFiniteOutput {
+        output: &'static str,
+        value: f64,
+        cause: &'static str,
+        time_s: f64,
+    },
+    /// The step would take more than [`MAX_SUBSTEPS_PER_STEP`] sub-steps.
+    TooMuchWork {
+        h_s: f64,
+        substeps: u64,
+        breakpoints: usize,
+        max_step: f64,
+    },
     /// An input (`u_*`, `d_tau_*`) is not finite.
     NonFiniteInput { name: &'static str, value: f64 },
     /// The step does not start at the plant's current time.
@@ -243,9 +290,13 @@ impl fmt::Display for PlantError {
             PlantError::InvalidParameter {
                 name,
                 value,
-                requirement,
+                min,
+                max,
             } => {
-                write!(f, "parameter {name} = {value} is invalid: it {requirement}")
+                write!(
+                    f,
+                    "parameter {name} = {value} is outside its range {min} to {max}"
+                )
             }
             PlantError::DelayLineAllocation { capacity } => write!(
                 f,
@@ -274,10 +325,39 @@ impl fmt::Display for PlantError {
                  max_step); the plant cannot continue (a smaller max_step passes closer)",
                 theta.to_degrees()
             ),
-            PlantError::NonFiniteState { time_s } => write!(
+            PlantError::NonFiniteState {
+                time_s,
+                u_delayed,
+                d_tau,
+            } => write!(
                 f,
-                "the plant state became non-finite at t = {time_s} s (body or Euler rates too \
-                 large for max_step); the step was not taken"
+                "the step was not taken: the plant state would become non-finite at t = {time_s} s \
+                 with the delayed command u(t - t_d) = {u_delayed:?} N m and d_tau = {d_tau:?} N m \
+                 held (torques this large overflow the rigid-body equations, or the body rates \
+                 are too large for max_step)"
+            ),
+            PlantError::NonFiniteOutput {
+                output,
+                value,
+                cause,
+                time_s,
+            } => write!(
+                f,
+                "{output} = {value} at t = {time_s} s: {cause}; the inputs are finite but too \
+                 large for the plant"
+            ),
+            PlantError::TooMuchWork {
+                h_s,
+                substeps,
+                breakpoints,
+                max_step,
+            } => write!(
+                f,
+                "the step of h = {h_s} s needs {substeps} RK4 sub-steps (h / max_step with \
+                 max_step = {max_step} s, plus {breakpoints} delay breakpoints), more than the \
+                 {MAX_SUBSTEPS_PER_STEP} a step may take; split it into steps of at most {} s, \
+                 or raise max_step",
+                (MAX_SUBSTEPS_PER_STEP as f64 - *breakpoints as f64).max(1.0) * max_step
             ),
             PlantError::NonFiniteInput { name, value } => {
                 write!(
@@ -424,9 +504,32 @@ pub fn truth_at(
     }
 }
 
+impl Truth {
+    /// The outputs in FMU order with their names: f1, f2, f3, f1_d1, f1_d2, f2_d1, axes x y z.
+    fn named(&self) -> [(&'static [&'static str; 3], &[f64; 3]); 6] {
+        [
+            (&["f1_x", "f1_y", "f1_z"], &self.f1),
+            (&["f2_x", "f2_y", "f2_z"], &self.f2),
+            (&["f3_x", "f3_y", "f3_z"], &self.f3),
+            (&["f1_d1_x", "f1_d1_y", "f1_d1_z"], &self.f1_d1),
+            (&["f1_d2_x", "f1_d2_y", "f1_d2_z"], &self.f1_d2),
+            (&["f2_d1_x", "f2_d1_y", "f2_d1_z"], &self.f2_d1),
+        ]
+    }
+
+    /// The first output that is not finite, by name.
+    fn first_non_finite(&self) -> Option<(&'static str, f64)> {
+        self.named().into_iter().find_map(|(names, v)| {
+            (0..3)
+                .find(|&i| !v[i].is_finite())
+                .map(|i| (names[i], v[i]))
+        })
+    }
+}
+
 /// The plant: state, time and the actuator's command history. Everything that evolves is in
 /// here, so a clone (or its serialized form) is a complete snapshot.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, PartialEq, Serialize, Deserialize)]
 pub struct QuadrotorPlant {
     params: PlantParams,
     /// t_d in ticks, fixed at construction.
@@ -435,6 +538,30 @@ pub struct QuadrotorPlant {
     time_ticks: i64,
     x: [f64; 9],
     delay: ActuatorDelayLine,
+}
+
+impl Clone for QuadrotorPlant {
+    fn clone(&self) -> Self {
+        QuadrotorPlant {
+            params: self.params.clone(),
+            t_d_ticks: self.t_d_ticks,
+            start_ticks: self.start_ticks,
+            time_ticks: self.time_ticks,
+            x: self.x,
+            delay: self.delay.clone(),
+        }
+    }
+
+    /// Reuses the delay line's allocation: restoring a snapshot into a plant of the same
+    /// `delay_capacity` allocates nothing.
+    fn clone_from(&mut self, source: &Self) {
+        self.params.clone_from(&source.params);
+        self.t_d_ticks = source.t_d_ticks;
+        self.start_ticks = source.start_ticks;
+        self.time_ticks = source.time_ticks;
+        self.x = source.x;
+        self.delay.clone_from(&source.delay);
+    }
 }
 
 impl QuadrotorPlant {
@@ -515,10 +642,25 @@ impl QuadrotorPlant {
             });
         }
 
+        // Bounded work: each piece takes ceil(len / max_step) sub-steps, so the step takes at most
+        // ceil(h / max_step) plus one per breakpoint.
+        let max_step = self.params.max_step;
+        let breakpoints = self.delay.changes_between(t - td, end - td, &pending);
+        let substeps =
+            integrator::substeps(ticks_to_seconds(h), max_step).saturating_add(breakpoints as u64);
+        if substeps > MAX_SUBSTEPS_PER_STEP {
+            return Err(PlantError::TooMuchWork {
+                h_s: ticks_to_seconds(h),
+                substeps,
+                breakpoints,
+                max_step,
+            });
+        }
+
         let model = integrator::Model {
             j: self.params.inertia(),
             t_a: self.params.t_a,
-            max_step: self.params.max_step,
+            max_step,
         };
         let mut x = self.x;
         let mut cur = t;
@@ -577,6 +719,81 @@ impl QuadrotorPlant {
         self.delay
             .in_force(self.time_ticks - self.t_d_ticks, &pending)
             .u
+    }
+
+    /// [`Self::truth`], refused when an output is not finite: inputs that are finite but so
+    /// large that the derivative chain overflows. The error names the output and the cause.
+    pub fn checked_truth(&self, u_now: [f64; 3], d_tau: [f64; 3]) -> Result<Truth, PlantError> {
+        let truth = self.truth(u_now, d_tau);
+        let Some((output, value)) = truth.first_non_finite() else {
+            return Ok(truth);
+        };
+        let u_del = self.delayed_command(u_now);
+        let finite = |v: [f64; 3]| v.iter().all(|x| x.is_finite());
+        let tau = [self.x[6], self.x[7], self.x[8]];
+        let w = [self.x[3], self.x[4], self.x[5]];
+        let j = self.params.inertia();
+        let cause = if !finite(std::array::from_fn(|i| d_tau[i] + tau[i])) {
+            "d_tau plus the actuator torque overflows"
+        } else if !finite(body_accel(j, w, tau, d_tau)) {
+            "the body acceleration (tau + d_tau - omega x J omega) / J overflows: d_tau is too large"
+        } else if !finite(std::array::from_fn(|i| u_del[i] - u_now[i])) {
+            "f3 = u(t - t_d) - u overflows: the commands are too large"
+        } else if !finite(std::array::from_fn(|i| {
+            (u_del[i] - tau[i]) / self.params.t_a
+        })) {
+            "the actuator rate (u(t - t_d) - tau) / T_a overflows: the delayed command is too large"
+        } else {
+            "the derivatives of the body acceleration overflow: d_tau or u is too large"
+        };
+        Err(PlantError::NonFiniteOutput {
+            output,
+            value,
+            cause,
+            time_s: self.time_s(),
+        })
+    }
+
+    /// Whether a plant that may come from foreign bytes is one this code could have produced
+    /// with `params`: the same parameters, times in order and in range, a finite state clear of
+    /// gimbal lock, and a consistent delay line. The error says what is wrong.
+    pub fn check_restored(&self, params: &PlantParams) -> Result<(), String> {
+        if self.params != *params {
+            let differs = self
+                .params
+                .fields()
+                .into_iter()
+                .zip(params.fields())
+                .find(|(a, b)| a.1.to_bits() != b.1.to_bits())
+                .map_or("delay_capacity", |(a, _)| a.0);
+            return Err(format!(
+                "the plant state was built with another {differs} than the parameter holds"
+            ));
+        }
+        let td = params.t_d_ticks();
+        let in_range =
+            self.time_ticks.checked_add(td).is_some() && self.start_ticks.checked_sub(td).is_some();
+        if self.t_d_ticks != td || self.time_ticks < self.start_ticks || !in_range {
+            return Err("the plant's times are inconsistent (t_d, start and current time)".into());
+        }
+        if let Some(i) = self.x.iter().position(|v| !v.is_finite()) {
+            return Err(format!(
+                "the plant's state {} is not finite",
+                [
+                    "phi", "theta", "psi", "omega_x", "omega_y", "omega_z", "tau_x", "tau_y",
+                    "tau_z"
+                ][i]
+            ));
+        }
+        if self.x[1].cos().abs() < GIMBAL_COS_MIN {
+            return Err(format!("theta = {} rad is at gimbal lock", self.x[1]));
+        }
+        if self.delay.capacity() != params.delay_capacity as usize
+            || self.delay.initial() != params.tau_0()
+        {
+            return Err("the delay line does not match delay_capacity and tau_*_0".into());
+        }
+        self.delay.check(self.time_ticks)
     }
 
     /// The true lumped disturbances at the current time, for command `u_now` set now and
@@ -1345,5 +1562,202 @@ mod tests {
             b.step(k * 7 * MS, 7 * MS, u, d).unwrap();
         }
         assert_eq!(a, b);
+    }
+
+    #[test]
+    fn a_step_whose_work_exceeds_the_limit_is_refused_with_the_limit() {
+        let mut plant = QuadrotorPlant::new(PlantParams::default(), 0).unwrap();
+        // 1000 s at the default 1 ms: 1e6 sub-steps plus the pending command's breakpoint at
+        // t_d, one more than the limit. (1e4 s used to take 1 s of CPU.)
+        let before = plant.clone();
+        for h_s in [1000, 10_000] {
+            let e = plant
+                .step(0, h_s * TICKS_PER_SECOND, [0.01; 3], [0.0; 3])
+                .unwrap_err();
+            assert!(matches!(e, PlantError::TooMuchWork { .. }), "{e:?}");
+            let msg = e.to_string();
+            assert!(
+                msg.contains("1000000 a step may take") && msg.contains("split it"),
+                "{msg}"
+            );
+        }
+        let e = plant
+            .step(0, 1000 * TICKS_PER_SECOND, [0.01; 3], [0.0; 3])
+            .unwrap_err();
+        assert_eq!(
+            e,
+            PlantError::TooMuchWork {
+                h_s: 1000.0,
+                substeps: 1_000_001,
+                breakpoints: 1,
+                max_step: 1e-3
+            }
+        );
+        assert_eq!(plant, before, "a refused step changes nothing");
+        // 100 s is 1e5 sub-steps: taken.
+        plant
+            .step(0, 100 * TICKS_PER_SECOND, [0.0; 3], [0.0; 3])
+            .unwrap();
+        assert_eq!(plant.time_ticks(), 100 * TICKS_PER_SECOND);
+    }
+
+    #[test]
+    fn delay_breakpoints_count_towards_the_work_of_a_step() {
+        // 40000 steps of 1 us fill the last t_d = 40 ms with commands: a following long step
+        // meets each of them (39999 stored, the pending one) as a breakpoint.
+        let us = 1_000;
+        let p = PlantParams {
+            max_step: 1e-6,
+            ..PlantParams::default()
+        };
+        let mut plant = QuadrotorPlant::new(p, 0).unwrap();
+        for k in 0..40_000 {
+            plant
+                .step(k * us, us, [1e-3 * (k % 7) as f64; 3], [0.0; 3])
+                .unwrap();
+        }
+        let t = 40_000 * us;
+        let e = plant.step(t, 970 * MS, [0.0; 3], [0.0; 3]).unwrap_err();
+        assert_eq!(
+            e,
+            PlantError::TooMuchWork {
+                h_s: 0.97,
+                substeps: 970_000 + 40_000,
+                breakpoints: 40_000,
+                max_step: 1e-6
+            }
+        );
+        // The message says how long a step may be: (1e6 - 40000) sub-steps of 1 us.
+        assert!(e.to_string().contains("at most 0.96 s"), "{e}");
+    }
+
+    #[test]
+    fn huge_finite_inputs_give_an_error_naming_the_output_not_a_nan() {
+        let mut plant = QuadrotorPlant::new(PlantParams::default(), 0).unwrap();
+        plant.step(0, MS, [0.01; 3], [0.0; 3]).unwrap();
+        let before = plant.clone();
+        let d = [1e308, 0.0, 0.0];
+        let e = plant.step(MS, MS, [0.0; 3], d).unwrap_err();
+        assert!(
+            matches!(e, PlantError::NonFiniteState { d_tau, .. } if d_tau == d),
+            "{e:?}"
+        );
+        assert!(e.to_string().contains("d_tau = [1e308, 0.0, 0.0]"), "{e}");
+        assert_eq!(plant, before);
+        let e = plant.checked_truth([0.0; 3], d).unwrap_err();
+        let PlantError::NonFiniteOutput { output, cause, .. } = e else {
+            panic!("{e:?}")
+        };
+        assert_eq!(output, "f1_d2_x");
+        assert!(
+            cause.contains("body acceleration") && cause.contains("d_tau"),
+            "{cause}"
+        );
+        // Without delay a huge command drives the actuator rate, hence f1'', to infinity.
+        let instant = QuadrotorPlant::new(
+            PlantParams {
+                t_d: 0.0,
+                ..PlantParams::default()
+            },
+            0,
+        )
+        .unwrap();
+        let e = instant.checked_truth([1e308; 3], [0.0; 3]).unwrap_err();
+        let msg = e.to_string();
+        assert!(
+            msg.starts_with("f1_d2_x = NaN at t = 0 s: the actuator rate"),
+            "{msg}"
+        );
+        // Sane inputs: the same truth as the unchecked one.
+        assert_eq!(
+            plant.checked_truth([0.1; 3], [0.05; 3]).unwrap(),
+            plant.truth([0.1; 3], [0.05; 3])
+        );
+    }
+
+    #[test]
+    fn every_accepted_parameter_value_leaves_the_plant_working() {
+        // Each parameter at its bounds, and hostile values: validate() refuses them or the
+        // plant builds, steps and gives finite truth outputs with sane inputs.
+        let hostile = [1e10, 1e300, -1e300, 1e-300, -1e-300, 0.0];
+        let base = PlantParams::default();
+        for (i, (name, _, (min, max))) in base.fields().into_iter().enumerate() {
+            for value in hostile.into_iter().chain([min, max]) {
+                let mut p = base.clone();
+                set_field(&mut p, i, value);
+                let accepted = (min..=max).contains(&value);
+                match QuadrotorPlant::new(p.clone(), 0) {
+                    Err(e) => {
+                        assert!(!accepted, "{name} = {value} refused: {e}");
+                        assert!(e.to_string().contains(name), "{e}");
+                    }
+                    Ok(mut plant) => {
+                        assert!(accepted, "{name} = {value} accepted outside {min}..={max}");
+                        for k in 0..3 {
+                            let t = plant.truth([0.02; 3], [0.05; 3]);
+                            assert!(plant.checked_truth([0.02; 3], [0.05; 3]).is_ok(), "{t:?}");
+                            // Near the gimbal bound a Discard is allowed; nothing else is.
+                            match plant.step(k * MS, MS, [0.02; 3], [0.05; 3]) {
+                                Ok(()) | Err(PlantError::GimbalLock { .. }) => {}
+                                Err(e) => panic!("{name} = {value}: {e}"),
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    /// Sets the `i`-th of [`PlantParams::fields`].
+    fn set_field(p: &mut PlantParams, i: usize, v: f64) {
+        let f = [
+            &mut p.j_x,
+            &mut p.j_y,
+            &mut p.j_z,
+            &mut p.t_a,
+            &mut p.t_d,
+            &mut p.phi_0,
+            &mut p.theta_0,
+            &mut p.psi_0,
+            &mut p.omega_x_0,
+            &mut p.omega_y_0,
+            &mut p.omega_z_0,
+            &mut p.tau_x_0,
+            &mut p.tau_y_0,
+            &mut p.tau_z_0,
+            &mut p.max_step,
+        ];
+        *f.into_iter().nth(i).unwrap() = v;
+    }
+
+    #[test]
+    fn a_restored_plant_is_checked_against_its_parameters() {
+        let p = PlantParams::default();
+        let mut plant = QuadrotorPlant::new(p.clone(), 0).unwrap();
+        for k in 0..50 {
+            plant.step(k * MS, MS, [0.01; 3], [0.0; 3]).unwrap();
+        }
+        assert_eq!(plant.check_restored(&p), Ok(()));
+        type Edit = fn(&mut QuadrotorPlant);
+        let cases: [(Edit, &str); 6] = [
+            (|q| q.x[4] = f64::NAN, "omega_y is not finite"),
+            (|q| q.x[1] = std::f64::consts::FRAC_PI_2, "gimbal lock"),
+            (|q| q.params.j_x = 0.2, "another J_x"),
+            (|q| q.time_ticks = -1, "times are inconsistent"),
+            (|q| q.t_d_ticks = 7, "times are inconsistent"),
+            (|q| q.time_ticks = 3 * MS, "recorded after the plant's time"),
+        ];
+        for (edit, what) in cases {
+            let mut q = plant.clone();
+            edit(&mut q);
+            let e = q.check_restored(&p).unwrap_err();
+            assert!(e.contains(what), "{what}: {e}");
+        }
+        let other = PlantParams {
+            delay_capacity: 50,
+            ..p.clone()
+        };
+        let e = plant.check_restored(&other).unwrap_err();
+        assert!(e.contains("delay_capacity"), "{e}");
     }
 }

@@ -10,7 +10,7 @@ use fmi2_export::{
 };
 use serde::{Deserialize, Serialize};
 
-use trajectory::{AxisProfile, Trajectory};
+use trajectory::{range, AxisProfile, Trajectory};
 
 pub static PROFILE: EnumType = EnumType {
     name: "Profile",
@@ -35,6 +35,27 @@ pub struct Vars {
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct AttitudeReference {
     trajectory: Trajectory,
+}
+
+/// The trajectory the parameters describe.
+fn trajectory(vars: &Vars, v: &Values) -> Trajectory {
+    match v.integer(vars.profile) {
+        1 => Trajectory::Paper,
+        _ => {
+            let axis = |a: usize| {
+                let c = &vars.custom[a];
+                AxisProfile {
+                    offset: v.real(c[0]),
+                    step_time: v.real(c[1]),
+                    step_height: v.real(c[2]),
+                    amplitude: v.real(c[3]),
+                    frequency: v.real(c[4]),
+                    phase: v.real(c[5]),
+                }
+            };
+            Trajectory::Custom([axis(0), axis(1), axis(2)])
+        }
+    }
 }
 
 impl Fmi2Model for AttitudeReference {
@@ -79,19 +100,44 @@ impl Fmi2Model for AttitudeReference {
         let mut custom = [[0; 6]; 3];
         for (a, angle) in ANGLES.iter().enumerate() {
             let fields = [
-                ("offset", "rad", "custom profile: constant offset"),
-                ("step_time", "s", "custom profile: time of the step"),
-                ("step_height", "rad", "custom profile: height of the step"),
-                ("amplitude", "rad", "custom profile: sine amplitude"),
-                ("frequency", "Hz", "custom profile: sine frequency"),
-                ("phase", "rad", "custom profile: sine phase"),
+                (
+                    "offset",
+                    "rad",
+                    range::ANGLE,
+                    "custom profile: constant offset",
+                ),
+                (
+                    "step_time",
+                    "s",
+                    range::TIME,
+                    "custom profile: time of the step",
+                ),
+                (
+                    "step_height",
+                    "rad",
+                    range::ANGLE,
+                    "custom profile: height of the step",
+                ),
+                (
+                    "amplitude",
+                    "rad",
+                    range::AMPLITUDE,
+                    "custom profile: sine amplitude",
+                ),
+                (
+                    "frequency",
+                    "Hz",
+                    range::FREQUENCY,
+                    "custom profile: sine frequency",
+                ),
+                ("phase", "rad", range::PHASE, "custom profile: sine phase"),
             ];
-            for (i, (f, unit, desc)) in fields.iter().enumerate() {
+            for (i, (f, unit, (min, max), desc)) in fields.into_iter().enumerate() {
                 custom[a][i] = t.real_parameter(
                     &format!("{angle}.{f}"),
                     unit,
                     0.0,
-                    ParamBounds::Any,
+                    ParamBounds::Range(min, max),
                     &format!("{desc} of {angle}"),
                 );
             }
@@ -104,24 +150,9 @@ impl Fmi2Model for AttitudeReference {
     }
 
     fn instantiate(vars: &Vars, v: &Values, _start: Time) -> Result<Self, String> {
-        let trajectory = match v.integer(vars.profile) {
-            1 => Trajectory::Paper,
-            _ => {
-                let axis = |a: usize| {
-                    let c = &vars.custom[a];
-                    AxisProfile {
-                        offset: v.real(c[0]),
-                        step_time: v.real(c[1]),
-                        step_height: v.real(c[2]),
-                        amplitude: v.real(c[3]),
-                        frequency: v.real(c[4]),
-                        phase: v.real(c[5]),
-                    }
-                };
-                Trajectory::Custom([axis(0), axis(1), axis(2)])
-            }
-        };
-        Ok(AttitudeReference { trajectory })
+        Ok(AttitudeReference {
+            trajectory: trajectory(vars, v),
+        })
     }
 
     fn calculate_outputs(
@@ -139,14 +170,19 @@ impl Fmi2Model for AttitudeReference {
         Ok(())
     }
 
-    fn do_step(
-        &mut self,
-        _vars: &Vars,
-        _v: &mut Values,
-        _step: Step,
-    ) -> Result<(), StepError> {
+    fn do_step(&mut self, _vars: &Vars, _v: &mut Values, _step: Step) -> Result<(), StepError> {
         // Analytic in time: nothing to integrate; the outputs are evaluated at the new time.
         Ok(())
+    }
+
+    /// The only state is the trajectory, fixed by the parameters: a restored one must be theirs
+    /// (bytes carrying another, e.g. frequency = 1e308, would give NaN outputs).
+    fn validate_restored(&self, vars: &Vars, v: &Values) -> Result<(), String> {
+        if self.trajectory == trajectory(vars, v) {
+            Ok(())
+        } else {
+            Err("the restored trajectory is not the one the profile parameters describe".into())
+        }
     }
 }
 
@@ -155,6 +191,32 @@ fmi2_export::export_fmu!(AttitudeReference);
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_restored_trajectory_must_be_the_parameters_one() {
+        let mut b = TableBuilder::new();
+        let vars = AttitudeReference::declare(&mut b);
+        let table = b.finish();
+        let mut v = Values::new(table.start_values());
+        v.set_real(vars.profile, 2.0);
+        v.set_real(vars.custom[1][4], 0.5);
+        let good = AttitudeReference::instantiate(&vars, &v, Time::ZERO).unwrap();
+        assert_eq!(good.validate_restored(&vars, &v), Ok(()));
+        let mut bad = good.clone();
+        let Trajectory::Custom(axes) = &mut bad.trajectory else {
+            panic!()
+        };
+        axes[1].frequency = 1e308;
+        let e = bad.validate_restored(&vars, &v).unwrap_err();
+        assert!(e.contains("profile parameters"), "{e}");
+        // And the table refuses the value a set would write.
+        let var = &table.variables[vars.custom[1][4]];
+        let e = table.check_value(var, 1e308).unwrap_err();
+        assert_eq!(
+            e,
+            "theta.frequency = 1e308: must be <= 100 (range 0 to 100 Hz)"
+        );
+    }
 
     #[test]
     fn model_description_is_current() {

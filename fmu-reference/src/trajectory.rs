@@ -12,6 +12,24 @@ fn sine(a: f64, w: f64, p: f64, t: f64) -> Jet {
     [a * s, a * w * c, -a * w * w * s, -a * w * w * w * c]
 }
 
+/// Inclusive ranges of the `custom` profile's parameters, `(min, max)`, declared in the variable
+/// table. Within them every output is finite at any time the layer reaches (|t| <= 1e9 s): the
+/// third derivative is at most amplitude (2 pi frequency)^3 = 2 pi (200 pi)^3 ~ 1.6e9 rad/s^3.
+pub mod range {
+    use std::f64::consts::PI;
+
+    /// `offset`, `step_height` (rad): a full turn either way.
+    pub const ANGLE: (f64, f64) = (-2.0 * PI, 2.0 * PI);
+    /// `amplitude` (rad): a full turn.
+    pub const AMPLITUDE: (f64, f64) = (0.0, 2.0 * PI);
+    /// `frequency` (Hz): an attitude loop's bandwidth is a few Hz; 100 Hz is far beyond it.
+    pub const FREQUENCY: (f64, f64) = (0.0, 100.0);
+    /// `phase` (rad).
+    pub const PHASE: (f64, f64) = (-2.0 * PI, 2.0 * PI);
+    /// `step_time` (s): the layer's time range.
+    pub const TIME: (f64, f64) = (-1e9, 1e9);
+}
+
 /// The per-axis `custom` profile: offset + a step + a sine, in absolute simulation time.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct AxisProfile {
@@ -128,11 +146,34 @@ mod tests {
         };
         let c = Trajectory::Custom([axis, AxisProfile::default(), axis]);
         check_derivatives(&c, &[0.2, 1.7, 3.3]);
+        assert!(c.at(1.0).iter().flatten().all(|x| x.is_finite()));
         let before = c.at(0.5)[0][0];
         let after = c.at(1.0)[0][0];
         let sine_only = |t: f64| 0.05 * (PI * t + 0.3).sin();
         assert!((before - (0.1 + sine_only(0.5))).abs() < 1e-15);
         assert!((after - (0.3 + sine_only(1.0))).abs() < 1e-15);
         assert_eq!(c.at(1.0)[1], [0.0; 4]);
+    }
+
+    #[test]
+    fn the_extremes_of_the_ranges_give_finite_outputs_at_any_time() {
+        let extreme = AxisProfile {
+            offset: range::ANGLE.1,
+            step_time: range::TIME.0,
+            step_height: range::ANGLE.1,
+            amplitude: range::AMPLITUDE.1,
+            frequency: range::FREQUENCY.1,
+            phase: range::PHASE.0,
+        };
+        let c = Trajectory::Custom([extreme; 3]);
+        for t in [-1e9, -1.0, 0.0, 0.0123, 1e9] {
+            let jets = c.at(t);
+            assert!(
+                jets.iter().flatten().all(|x| x.is_finite()),
+                "t = {t}: {jets:?}"
+            );
+            let bound = range::AMPLITUDE.1 * (2.0 * PI * range::FREQUENCY.1).powi(3);
+            assert!(jets[0][3].abs() <= bound * (1.0 + 1e-12));
+        }
     }
 }

@@ -24,6 +24,7 @@ use crate::laws::{
     proposed_law, reduced_law, AxisReference, ChannelState, DisturbanceEstimates, FeedbackGains,
 };
 use crate::observer::{Discretization, HosmdoGains, HosmdoObserver};
+use crate::range;
 use crate::virtual_sensor::{CommandSample, VirtualTorqueSensor, DEFAULT_DELAY_CAPACITY};
 
 /// Which law computes u.
@@ -224,27 +225,28 @@ fn invalid(name: &'static str, requirement: &'static str) -> ControlError {
 }
 
 impl ControllerParams {
-    /// Checks every parameter; the error names the first bad one by its FMU variable name:
-    /// J, T_a > 0; t_d >= 0; u_max >= 0; tau_0 finite; delay_capacity >= 1; k1, k2 > 0;
-    /// k3 > -1/T_a; every beta > 0; all finite.
+    /// Checks every parameter against its [`range`] and k3 > -1/T_a; the error names the first
+    /// bad one by its FMU variable name.
     pub fn validate(&self) -> Result<(), ControlError> {
-        let positive = |v: f64| v.is_finite() && v > 0.0;
-        let non_negative = |v: f64| v.is_finite() && v >= 0.0;
-        for (&j, name) in self.inertia.iter().zip(INERTIA_NAMES) {
-            if !positive(j) {
-                return Err(invalid(name, "finite and > 0"));
+        let check = |name, value, r: (f64, f64)| {
+            if range::contains(r, value) {
+                Ok(())
+            } else {
+                Err(ControlError::OutOfRange {
+                    name,
+                    value,
+                    min: r.0,
+                    max: r.1,
+                })
             }
+        };
+        for (&j, name) in self.inertia.iter().zip(INERTIA_NAMES) {
+            check(name, j, range::INERTIA)?;
         }
         let t_a = self.actuator_time_constant;
-        if !positive(t_a) {
-            return Err(invalid("T_a", "finite and > 0"));
-        }
-        if !non_negative(self.actuator_delay) {
-            return Err(invalid("t_d", "finite and >= 0"));
-        }
-        if !non_negative(self.command_limit) {
-            return Err(invalid("u_max", "finite and >= 0 (0: no saturation)"));
-        }
+        check("T_a", t_a, range::TIME_CONSTANT)?;
+        check("t_d", self.actuator_delay, range::DELAY)?;
+        check("u_max", self.command_limit, range::COMMAND_LIMIT)?;
         // The sensor checks tau_0 and delay_capacity with the same names.
         VirtualTorqueSensor::new(
             t_a,
@@ -253,24 +255,21 @@ impl ControllerParams {
             self.delay_capacity,
         )?;
         for (a, axis) in self.axes.iter().enumerate() {
-            if !positive(axis.feedback.k1) {
-                return Err(invalid(K1_NAMES[a], "finite and > 0"));
-            }
-            if !positive(axis.feedback.k2) {
-                return Err(invalid(K2_NAMES[a], "finite and > 0"));
-            }
+            check(K1_NAMES[a], axis.feedback.k1, range::POLE_GAIN)?;
+            check(K2_NAMES[a], axis.feedback.k2, range::POLE_GAIN)?;
             let k3 = axis.feedback.k3;
-            if !(k3.is_finite() && k3 > -1.0 / t_a) {
-                return Err(invalid(K3_NAMES[a], "finite and > -1/T_a"));
+            check(K3_NAMES[a], k3, range::K3)?;
+            if k3 <= -1.0 / t_a {
+                return Err(invalid(K3_NAMES[a], "> -1/T_a"));
             }
             if let Some(i) = axis.hosmdo1.first_invalid() {
-                return Err(invalid(HOSMDO1_NAMES[a][i], "finite and > 0"));
+                check(HOSMDO1_NAMES[a][i], axis.hosmdo1.beta(i), range::BETA)?;
             }
             if let Some(i) = axis.hosmdo2.first_invalid() {
-                return Err(invalid(HOSMDO2_NAMES[a][i], "finite and > 0"));
+                check(HOSMDO2_NAMES[a][i], axis.hosmdo2.beta(i), range::BETA)?;
             }
             if let Some(i) = axis.hosmdo3.first_invalid() {
-                return Err(invalid(HOSMDO3_NAMES[a][i], "finite and > 0"));
+                check(HOSMDO3_NAMES[a][i], axis.hosmdo3.beta(i), range::BETA)?;
             }
         }
         Ok(())

@@ -5,9 +5,20 @@ use core::fmt;
 /// Why a call was refused. Every variant is `Copy` and allocation-free; names are the FMU
 /// variable names (`roll.k1`, `J_x`, `theta_ref_d2`, `delay_capacity`, ...), so an FMU can
 /// forward the message as it is.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub enum ControlError {
-    /// A parameter is outside its meaning (see `requirement`).
+    /// A parameter is outside its inclusive range (the [`crate::range`] constants).
+    OutOfRange {
+        /// FMU variable name of the parameter, e.g. `pitch.hosmdo2.beta1`.
+        name: &'static str,
+        /// The value refused.
+        value: f64,
+        /// The range.
+        min: f64,
+        /// The range.
+        max: f64,
+    },
+    /// A parameter is outside its meaning given the others (see `requirement`).
     InvalidParameter {
         /// FMU variable name of the parameter, e.g. `pitch.hosmdo2.beta1`.
         name: &'static str,
@@ -42,12 +53,19 @@ pub enum ControlError {
     CommandTimeNotIncreasing,
     /// `commit` was given an evaluation computed from another committed state.
     StaleEvaluation,
+    /// A state that did not come from this code (e.g. restored from foreign bytes) is not one
+    /// it could have produced.
+    CorruptState {
+        /// What is wrong, e.g. `roll.hosmdo1 state is not finite`.
+        what: &'static str,
+    },
 }
 
 impl ControlError {
     /// A fixed description of the error kind (the offending name is in [`Self::name`]).
     pub fn message(&self) -> &'static str {
         match self {
+            Self::OutOfRange { .. } => "parameter outside its range",
             Self::InvalidParameter { .. } => "parameter outside its meaning",
             Self::NonFiniteInput { .. } => "input is not finite",
             Self::SampleTimeNotIncreasing => {
@@ -66,20 +84,23 @@ impl ControlError {
             Self::StaleEvaluation => {
                 "evaluation was computed from a different committed state; evaluate again"
             }
+            Self::CorruptState { .. } => "the state is not one the controller can produce",
         }
     }
 
     /// The parameter or input the error is about, if any.
     pub fn name(&self) -> Option<&'static str> {
         match self {
-            Self::InvalidParameter { name, .. }
+            Self::OutOfRange { name, .. }
+            | Self::InvalidParameter { name, .. }
             | Self::NonFiniteInput { name }
             | Self::NonFiniteResult { name } => Some(name),
             Self::DelayLineFull | Self::DelayBufferMismatch { .. } => Some("delay_capacity"),
             Self::SampleTimeNotIncreasing
             | Self::InvalidStepSize
             | Self::CommandTimeNotIncreasing
-            | Self::StaleEvaluation => None,
+            | Self::StaleEvaluation
+            | Self::CorruptState { .. } => None,
         }
     }
 }
@@ -87,13 +108,25 @@ impl ControlError {
 impl fmt::Display for ControlError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
+            Self::OutOfRange {
+                name,
+                value,
+                min,
+                max,
+            } => write!(
+                f,
+                "invalid parameter `{name}` = {value}: must be in the range {min} to {max}"
+            ),
+            Self::CorruptState { what } => write!(f, "{}: {what}", self.message()),
             Self::InvalidParameter { name, requirement } => {
                 write!(f, "invalid parameter `{name}`: must be {requirement}")
             }
             Self::NonFiniteInput { name } => write!(f, "input `{name}` is not finite"),
-            Self::NonFiniteResult { name } => {
-                write!(f, "`{name}` overflowed; state left unchanged")
-            }
+            Self::NonFiniteResult { name } => write!(
+                f,
+                "`{name}` overflowed to a non-finite value: the inputs are finite but too large \
+                 for the gains and the observer state; state left unchanged"
+            ),
             Self::DelayBufferMismatch { expected, actual } => write!(
                 f,
                 "delay buffer has {actual} entries, delay_capacity is {expected}"

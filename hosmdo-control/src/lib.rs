@@ -20,6 +20,7 @@ pub mod controller;
 pub mod error;
 pub mod laws;
 pub mod observer;
+pub mod range;
 pub mod virtual_sensor;
 
 #[cfg(test)]

@@ -56,9 +56,18 @@ impl<const N: usize> HosmdoGains<N> {
         Self { beta0, betas }
     }
 
-    /// Index i (0 ..= N) of the first beta_i that is not finite and > 0, if any.
+    /// beta_i, i in 0 ..= N.
+    pub fn beta(&self, i: usize) -> f64 {
+        if i == 0 {
+            self.beta0
+        } else {
+            self.betas[i - 1]
+        }
+    }
+
+    /// Index i (0 ..= N) of the first beta_i outside [`crate::range::BETA`], if any.
     pub fn first_invalid(&self) -> Option<usize> {
-        let valid = |b: f64| b.is_finite() && b > 0.0;
+        let valid = |b: f64| crate::range::contains(crate::range::BETA, b);
         if !valid(self.beta0) {
             return Some(0);
         }
@@ -126,7 +135,7 @@ impl<const N: usize> HosmdoObserver<N> {
         if gains.first_invalid().is_some() {
             return Err(ControlError::InvalidParameter {
                 name: "beta",
-                requirement: "finite and > 0",
+                requirement: "in the range of crate::range::BETA",
             });
         }
         if !measurement.is_finite() {

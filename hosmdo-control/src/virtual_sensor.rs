@@ -10,6 +10,7 @@
 //! to every call, so this core never allocates; the sensor keeps only ring indices.
 
 use crate::error::ControlError;
+use crate::range;
 
 /// One zero-order-held 3-axis command: `command` (N m) holds from `time` (s) on.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
@@ -60,39 +61,38 @@ pub struct VirtualTorqueSensor {
 
 impl VirtualTorqueSensor {
     /// A sensor at rest at `initial_torque` (tau_0, N m), for a delay line of `capacity`
-    /// entries. `time_constant` T_a (s) > 0, `delay` t_d (s) >= 0, all finite, capacity >= 1.
+    /// entries; every argument within its [`range`] (T_a, t_d, tau_*_0, delay_capacity).
     pub fn new(
         time_constant: f64,
         delay: f64,
         initial_torque: [f64; 3],
         capacity: usize,
     ) -> Result<Self, ControlError> {
-        if !(time_constant.is_finite() && time_constant > 0.0) {
-            return Err(ControlError::InvalidParameter {
-                name: "T_a",
-                requirement: "finite and > 0",
-            });
+        let out_of_range = |name, value, (min, max)| ControlError::OutOfRange {
+            name,
+            value,
+            min,
+            max,
+        };
+        if !range::contains(range::TIME_CONSTANT, time_constant) {
+            return Err(out_of_range("T_a", time_constant, range::TIME_CONSTANT));
         }
-        if !(delay.is_finite() && delay >= 0.0) {
-            return Err(ControlError::InvalidParameter {
-                name: "t_d",
-                requirement: "finite and >= 0",
-            });
+        if !range::contains(range::DELAY, delay) {
+            return Err(out_of_range("t_d", delay, range::DELAY));
         }
         const TAU_0_NAMES: [&str; 3] = ["tau_x_0", "tau_y_0", "tau_z_0"];
-        for (value, name) in initial_torque.iter().zip(TAU_0_NAMES) {
-            if !value.is_finite() {
-                return Err(ControlError::InvalidParameter {
-                    name,
-                    requirement: "finite",
-                });
+        for (&value, name) in initial_torque.iter().zip(TAU_0_NAMES) {
+            if !range::contains(range::TORQUE, value) {
+                return Err(out_of_range(name, value, range::TORQUE));
             }
         }
-        if capacity == 0 {
-            return Err(ControlError::InvalidParameter {
-                name: "delay_capacity",
-                requirement: ">= 1",
-            });
+        let (min, max) = range::DELAY_CAPACITY;
+        if !(min..=max).contains(&capacity) {
+            return Err(out_of_range(
+                "delay_capacity",
+                capacity as f64,
+                (min as f64, max as f64),
+            ));
         }
         Ok(Self {
             time_constant,

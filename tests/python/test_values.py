@@ -217,7 +217,7 @@ def refused_set_changes_nothing(ctx):
     result = {"calls": {}}
     if len(reals) >= 1:
         p = reals[0]
-        good = (p.start_value() or 0.0) * 1.25 + 0.125  # valid for Any and > 0 bounds
+        good = (p.start_value() or 0.0) * 1.25 + 0.125  # inside the first parameter's range in every FMU
         result["calls"]["accepted"] = inst.set_var(p, good)
         # All or nothing: one valid value and one NaN in the same call -> nothing written.
         others = reals[1:2] or [p]

@@ -404,7 +404,7 @@ fn validation_rejects_each_bad_value_by_name() {
         (
             "k1",
             |p, a, v| p.axes[a].feedback.k1 = v,
-            &[0.0, -1.0, f64::NAN],
+            &[0.0, -1.0, f64::NAN, 1e300, 1e-300],
         ),
         (
             "k2",
@@ -414,7 +414,7 @@ fn validation_rejects_each_bad_value_by_name() {
         (
             "k3",
             |p, a, v| p.axes[a].feedback.k3 = v,
-            &[-10.0, -11.0, f64::NAN],
+            &[-10.0, -11.0, f64::NAN, 1e10],
         ),
         (
             "hosmdo1.beta0",
@@ -434,7 +434,7 @@ fn validation_rejects_each_bad_value_by_name() {
         (
             "hosmdo1.beta3",
             |p, a, v| p.axes[a].hosmdo1.betas[2] = v,
-            &[-30.0, f64::NAN],
+            &[-30.0, f64::NAN, 1e10, 1e-300],
         ),
         (
             "hosmdo2.beta0",
@@ -468,7 +468,11 @@ fn validation_rejects_each_bad_value_by_name() {
         ),
     ];
     let check = |params: ControllerParams, expected: &str| match AttitudeController::new(params) {
-        Err(ControlError::InvalidParameter { name, .. }) => assert_eq!(name, expected),
+        Err(
+            ControlError::InvalidParameter { name, .. } | ControlError::OutOfRange { name, .. },
+        ) => {
+            assert_eq!(name, expected)
+        }
         other => panic!("{expected}: got {other:?}"),
     };
     for (suffix, edit, values) in per_axis {
@@ -481,7 +485,11 @@ fn validation_rejects_each_bad_value_by_name() {
         }
     }
     let globals: [(&str, Edit, &[f64]); 8] = [
-        ("J_x", |p, _, v| p.inertia[0] = v, &[0.0, -0.1, f64::NAN]),
+        (
+            "J_x",
+            |p, _, v| p.inertia[0] = v,
+            &[0.0, -0.1, f64::NAN, 1e-300, 1e10],
+        ),
         ("J_y", |p, _, v| p.inertia[1] = v, &[0.0]),
         ("J_z", |p, _, v| p.inertia[2] = v, &[f64::INFINITY]),
         (
@@ -492,10 +500,14 @@ fn validation_rejects_each_bad_value_by_name() {
         (
             "t_d",
             |p, _, v| p.actuator_delay = v,
-            &[-0.01, f64::INFINITY],
+            &[-0.01, f64::INFINITY, 1e10],
         ),
         ("u_max", |p, _, v| p.command_limit = v, &[-1.0, f64::NAN]),
-        ("tau_x_0", |p, _, v| p.initial_torque[0] = v, &[f64::NAN]),
+        (
+            "tau_x_0",
+            |p, _, v| p.initial_torque[0] = v,
+            &[f64::NAN, 1e300],
+        ),
         (
             "tau_z_0",
             |p, _, v| p.initial_torque[2] = v,
@@ -509,13 +521,15 @@ fn validation_rejects_each_bad_value_by_name() {
             check(params, name);
         }
     }
-    check(
-        ControllerParams {
-            delay_capacity: 0,
-            ..Default::default()
-        },
-        "delay_capacity",
-    );
+    for delay_capacity in [0, 1_000_001] {
+        check(
+            ControllerParams {
+                delay_capacity,
+                ..Default::default()
+            },
+            "delay_capacity",
+        );
+    }
     // The edges that are allowed.
     let mut edge = ControllerParams {
         actuator_delay: 0.0,
@@ -532,7 +546,10 @@ fn validation_rejects_each_bad_value_by_name() {
         })
         .unwrap_err()
     );
-    assert!(message.contains("`T_a`"), "{message}");
+    assert_eq!(
+        message,
+        "invalid parameter `T_a` = 0: must be in the range 0.0001 to 10"
+    );
 }
 
 #[test]
