@@ -1,17 +1,23 @@
 //! The controller's variable table and its glue to the FMI layer: which inputs form a sample,
-//! when a sample is new, and what is committed when. The control law is `hosmdo-control`.
+//! what is committed when, and what a read shows. The control law is `hosmdo-control`.
 //!
 //! Timing: every `fmi2DoStep(t_k, h)` commits the sample at t_k, the inputs as they stand,
 //! whether or not a master set them again since the last step, so a master that sets unchanged
-//! values once gets the same trajectory as one that sets them every step. What a read shows:
-//! after an input was set since the last step, the evaluation of the current inputs against the
-//! committed state (recomputed on each read without changing it, reused by the commit); with
-//! no input set since the step, the outputs that step committed.
+//! values once gets the same trajectory as one that sets them every step. Whether a sample is
+//! "new" only decides what a read shows: after an input was set since the last step, the
+//! evaluation of the current inputs against the committed state (recomputed on each read
+//! without changing it, reused by the commit); with no input set since the step, the outputs
+//! that step committed (the same values, since the inputs are those of that sample).
+//!
+//! Work per step: one evaluation (three observers, each at most
+//! `hosmdo_control::MAX_SOLVER_ITERATIONS` polynomial evaluations) and, with the virtual
+//! sensor, at most `delay_capacity` (<= 1e6) delay-line entries consumed.
 
 use fmi2_export::{
     DefaultExperiment, Dependencies, EnumType, Fmi2Model, ModelInfo, ParamBounds, Point, Step,
     StepError, TableBuilder, Time, Values, Vr,
 };
+use hosmdo_control::ControlError;
 use hosmdo_control::{
     range, AttitudeController, AxisParams, AxisReference, CommandSample, ControlMode,
     ControllerParams, Discretization, Evaluation, FeedbackGains, HosmdoGains, Sample, TorqueSource,
@@ -91,14 +97,107 @@ pub struct Vars {
     u_max: Vr,
 }
 
-#[derive(Clone, Debug, Serialize, Deserialize)]
+/// Everything that evolves. Serialized as the controller and the virtual sensor's pending
+/// commands only: the ring is allocated at `delay_capacity` (up to 1e6 entries, 32 MB) and
+/// rebuilt at full size when a state is read back, so a state's size follows what is in use.
+#[derive(Debug, Deserialize)]
+#[serde(from = "SerializedController<Vec<CommandSample>>")]
 pub struct ControllerFmu {
     controller: AttitudeController,
-    /// The virtual torque sensor's command history (empty with measured torque).
+    /// The virtual torque sensor's ring of `delay_capacity` commands (empty with measured
+    /// torque); the sensor holds its head and length.
     delay_buffer: Vec<CommandSample>,
     /// The last evaluation of a new sample and the sample it was made for, so the commit in
-    /// `do_step` reuses it instead of computing it again.
+    /// `do_step` reuses it instead of computing it again. A cache: not serialized, since the
+    /// evaluation is pure and recomputing it gives the same bits.
     pending: Option<(Sample, u64, Evaluation)>,
+}
+
+impl Clone for ControllerFmu {
+    fn clone(&self) -> Self {
+        ControllerFmu {
+            controller: self.controller,
+            delay_buffer: self.delay_buffer.clone(),
+            pending: self.pending,
+        }
+    }
+
+    /// Reuses the ring's allocation: `fmi2SetFMUstate` into an instance of the same
+    /// `delay_capacity` allocates nothing.
+    fn clone_from(&mut self, source: &Self) {
+        self.controller = source.controller;
+        self.delay_buffer.clone_from(&source.delay_buffer);
+        self.pending = source.pending;
+    }
+}
+
+/// The serialized form of [`ControllerFmu`].
+#[derive(Serialize, Deserialize)]
+#[serde(rename = "ControllerFmu")]
+struct SerializedController<C> {
+    controller: AttitudeController,
+    /// The pending commands, oldest first.
+    pending_commands: C,
+}
+
+/// The pending commands of the ring, written as a sequence without copying them.
+struct PendingCommands<'a>(&'a ControllerFmu);
+
+impl Serialize for PendingCommands<'_> {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeSeq;
+        let sensor = self.0.controller.virtual_sensor();
+        let ring = &self.0.delay_buffer;
+        // postcard needs the length first. The live state is always consistent (ours, or a
+        // restore that passed validate_restored), so this takes every pending command.
+        let slot = |i| sensor.pending_slot(i).filter(|&slot| slot < ring.len());
+        let n = (0..sensor.pending())
+            .take_while(|&i| slot(i).is_some())
+            .count();
+        let mut seq = s.serialize_seq(Some(n))?;
+        for slot in (0..n).filter_map(slot) {
+            seq.serialize_element(&ring[slot])?;
+        }
+        seq.end()
+    }
+}
+
+impl Serialize for ControllerFmu {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        SerializedController {
+            controller: self.controller,
+            pending_commands: PendingCommands(self),
+        }
+        .serialize(s)
+    }
+}
+
+impl From<SerializedController<Vec<CommandSample>>> for ControllerFmu {
+    fn from(r: SerializedController<Vec<CommandSample>>) -> Self {
+        let sensor = r.controller.virtual_sensor();
+        let len = r.controller.params().delay_buffer_len();
+        let fits = len <= range::DELAY_CAPACITY.1
+            && r.pending_commands.len() == sensor.pending()
+            && (len == 0 || sensor.capacity() == len);
+        let delay_buffer = if fits {
+            let mut ring = vec![CommandSample::ZERO; len];
+            for (i, c) in r.pending_commands.iter().enumerate() {
+                match sensor.pending_slot(i).and_then(|slot| ring.get_mut(slot)) {
+                    Some(entry) => *entry = *c,
+                    None => break,
+                }
+            }
+            ring
+        } else {
+            // Not a state this code writes; validate_restored says what is wrong with it.
+            r.pending_commands
+        };
+        ControllerFmu {
+            controller: r.controller,
+            delay_buffer,
+            pending: None,
+        }
+    }
 }
 
 impl ControllerFmu {
@@ -122,7 +221,12 @@ impl ControllerFmu {
 
     /// The evaluation of the current inputs at `time`, reusing the cached one when the sample
     /// is bit-identical.
-    fn evaluation(&mut self, vars: &Vars, v: &Values, time: Time) -> Result<Evaluation, String> {
+    fn evaluation(
+        &mut self,
+        vars: &Vars,
+        v: &Values,
+        time: Time,
+    ) -> Result<Evaluation, ControlError> {
         let sample = Self::sample(vars, v);
         let t_bits = time.seconds().to_bits();
         if let Some((s, t, e)) = &self.pending {
@@ -132,8 +236,7 @@ impl ControllerFmu {
         }
         let e = self
             .controller
-            .evaluate(&sample, time.seconds(), &self.delay_buffer)
-            .map_err(|e| e.to_string())?;
+            .evaluate(&sample, time.seconds(), &self.delay_buffer)?;
         self.pending = Some((sample, t_bits, e));
         Ok(e)
     }
@@ -476,7 +579,9 @@ impl Fmi2Model for ControllerFmu {
         // Before the first committed sample (initialization mode included) the current
         // inputs are always the sample: there is nothing else the outputs could describe.
         if point.inputs_set || self.controller.samples_committed() == 0 {
-            let e = self.evaluation(vars, v, point.time)?;
+            let e = self
+                .evaluation(vars, v, point.time)
+                .map_err(|e| e.to_string())?;
             write_outputs(vars, v, e.outputs());
         } else {
             write_outputs(vars, v, self.controller.outputs());
@@ -485,19 +590,37 @@ impl Fmi2Model for ControllerFmu {
     }
 
     fn do_step(&mut self, vars: &Vars, v: &mut Values, step: Step) -> Result<(), StepError> {
-        let e = self
-            .evaluation(vars, v, step.start)
-            .map_err(StepError::Error)?;
+        // Nothing has changed when any of these fails: evaluate is pure, commit is all or
+        // nothing, and a failed advance is undone.
+        let e = self.evaluation(vars, v, step.start).map_err(step_error)?;
         let before = self.controller;
         self.controller
             .commit(&e, &mut self.delay_buffer)
-            .map_err(|e| StepError::Error(e.to_string()))?;
+            .map_err(step_error)?;
         if let Err(err) = self.controller.advance(step.h()) {
             self.controller = before;
-            return Err(StepError::Error(err.to_string()));
+            return Err(step_error(err));
         }
         self.pending = None;
         Ok(())
+    }
+
+    fn validate_restored(&self, vars: &Vars, v: &Values) -> Result<(), String> {
+        self.controller
+            .check_state(&controller_params(vars, v), &self.delay_buffer)
+            .map_err(|e| e.to_string())
+    }
+}
+
+/// How a failed step is reported. The state is unchanged in every case; an overflow depends on
+/// the inputs and the step (Discard: the master may retry), a full delay line on the step
+/// sizes (Refused: the instance stays usable); anything else is the layer and the model
+/// disagreeing about the instance (Error).
+fn step_error(e: ControlError) -> StepError {
+    match e {
+        ControlError::NonFiniteResult { .. } => StepError::Discard(e.to_string()),
+        ControlError::DelayLineFull => StepError::Refused(e.to_string()),
+        _ => StepError::Error(e.to_string()),
     }
 }
 
@@ -583,6 +706,183 @@ mod tests {
             }
         }
         assert!(tried > 300, "{tried}");
+    }
+
+    /// All 30 outputs, as bits.
+    fn outputs(vars: &Vars, v: &Values) -> std::vec::Vec<u64> {
+        let mut out: std::vec::Vec<u64> = vars.u.iter().map(|&vr| v.real(vr).to_bits()).collect();
+        for axis in &vars.axis_outputs {
+            out.extend(axis.iter().map(|&vr| v.real(vr).to_bits()));
+        }
+        out
+    }
+
+    fn read(c: &mut ControllerFmu, vars: &Vars, v: &mut Values, time: Time, inputs_set: bool) {
+        c.calculate_outputs(vars, v, Point { time, inputs_set })
+            .unwrap();
+    }
+
+    #[test]
+    fn setting_unchanged_inputs_every_step_or_once_gives_the_same_trajectory() {
+        for discretization in [1.0, 2.0, 3.0] {
+            let (vars, _, mut start) = setup();
+            start.set_real(vars.discretization, discretization);
+            set_sane_inputs(&vars, &mut start, 7);
+            let mut every = ControllerFmu::instantiate(&vars, &start, Time::ZERO).unwrap();
+            let mut once = every.clone();
+            let (mut v_every, mut v_once) = (start.clone(), start.clone());
+            read(&mut once, &vars, &mut v_once, Time::ZERO, true);
+            for k in 0..100 {
+                // One master sets the same values again before every step, the other never.
+                set_sane_inputs(&vars, &mut v_every, 7);
+                read(&mut every, &vars, &mut v_every, ms_step(k).start, true);
+                every.do_step(&vars, &mut v_every, ms_step(k)).unwrap();
+                once.do_step(&vars, &mut v_once, ms_step(k)).unwrap();
+                // Both read after the step, with no input set since.
+                read(&mut every, &vars, &mut v_every, ms_step(k).end, false);
+                read(&mut once, &vars, &mut v_once, ms_step(k).end, false);
+                let (a, b) = (outputs(&vars, &v_every), outputs(&vars, &v_once));
+                assert_eq!(a, b, "discretization {discretization}, step {k}");
+            }
+            // The observers really evolve under the constant inputs.
+            let f1 = v_once.real(vars.axis_outputs[0][0]);
+            assert!(f1 != 0.0 && f1.is_finite(), "{f1}");
+        }
+    }
+
+    #[test]
+    fn a_read_between_a_set_and_the_step_shows_the_new_inputs_evaluation() {
+        let (vars, _, mut v) = setup();
+        let mut c = ControllerFmu::instantiate(&vars, &v, Time::ZERO).unwrap();
+        for k in 0..10 {
+            set_sane_inputs(&vars, &mut v, k);
+            read(&mut c, &vars, &mut v, ms_step(k).start, true);
+            c.do_step(&vars, &mut v, ms_step(k)).unwrap();
+        }
+        read(&mut c, &vars, &mut v, ms_step(9).end, false);
+        let committed = outputs(&vars, &v);
+        // A new measurement at t_10: a read shows its evaluation, not the committed outputs...
+        v.set_real(vars.attitude[1], 0.25);
+        read(&mut c, &vars, &mut v, ms_step(10).start, true);
+        let shown = outputs(&vars, &v);
+        assert_ne!(shown, committed);
+        // ...reading again changes nothing, and the step commits exactly what was shown.
+        read(&mut c, &vars, &mut v, ms_step(10).start, true);
+        assert_eq!(outputs(&vars, &v), shown);
+        c.do_step(&vars, &mut v, ms_step(10)).unwrap();
+        read(&mut c, &vars, &mut v, ms_step(10).end, false);
+        assert_eq!(outputs(&vars, &v), shown);
+    }
+
+    /// A controller with the virtual sensor at delay_capacity = 1e6 after 100 steps of 1 ms.
+    fn virtual_sensor_run() -> (Vars, Values, ControllerFmu) {
+        let (vars, _, mut v) = setup();
+        v.set_real(vars.torque_source, 2.0);
+        v.set_real(vars.delay_capacity, 1e6);
+        let mut c = ControllerFmu::instantiate(&vars, &v, Time::ZERO).unwrap();
+        for k in 0..100 {
+            set_sane_inputs(&vars, &mut v, k);
+            c.do_step(&vars, &mut v, ms_step(k)).unwrap();
+        }
+        (vars, v, c)
+    }
+
+    #[test]
+    fn a_serialized_state_holds_the_pending_commands_not_the_ring() {
+        let (vars, mut v, mut c) = virtual_sensor_run();
+        assert_eq!(c.delay_buffer.len(), 1_000_000);
+        let pending = c.controller.virtual_sensor().pending();
+        assert_eq!(
+            pending, 40,
+            "t_d = 40 ms at 1 ms: 40 commands not acting yet"
+        );
+        let bytes = postcard::to_allocvec(&c).unwrap();
+        // 40 commands of 4 doubles and the controller; the whole ring was 32 MB.
+        // What the derived Serialize wrote: the controller and the whole ring.
+        let whole_ring = postcard::to_allocvec(&(&c.controller, &c.delay_buffer))
+            .unwrap()
+            .len();
+        println!(
+            "serialized controller: {} bytes (whole ring: {whole_ring} bytes)",
+            bytes.len()
+        );
+        assert!(whole_ring > 32_000_000);
+        assert!(bytes.len() < 40 * 32 + 3000, "{} bytes", bytes.len());
+        let mut back: ControllerFmu = postcard::from_bytes(&bytes).unwrap();
+        assert_eq!(
+            back.delay_buffer.len(),
+            1_000_000,
+            "rebuilt at full capacity"
+        );
+        assert_eq!(back.validate_restored(&vars, &v), Ok(()));
+        let mut w = v.clone();
+        for k in 100..200 {
+            set_sane_inputs(&vars, &mut v, k);
+            set_sane_inputs(&vars, &mut w, k);
+            c.do_step(&vars, &mut v, ms_step(k)).unwrap();
+            back.do_step(&vars, &mut w, ms_step(k)).unwrap();
+            read(&mut c, &vars, &mut v, ms_step(k).end, false);
+            read(&mut back, &vars, &mut w, ms_step(k).end, false);
+            assert_eq!(outputs(&vars, &v), outputs(&vars, &w), "step {k}");
+        }
+        assert_eq!(
+            postcard::to_allocvec(&c).unwrap(),
+            postcard::to_allocvec(&back).unwrap()
+        );
+    }
+
+    #[test]
+    fn a_restored_state_must_fit_the_parameters() {
+        let (vars, v, c) = virtual_sensor_run();
+        assert_eq!(c.validate_restored(&vars, &v), Ok(()));
+        let mut short = c.clone();
+        short.delay_buffer.truncate(10);
+        let e = short.validate_restored(&vars, &v).unwrap_err();
+        assert!(e.contains("ring indices"), "{e}");
+        let mut other = v.clone();
+        other.set_real(vars.j[0], 0.2);
+        let e = c.validate_restored(&vars, &other).unwrap_err();
+        assert!(e.contains("other parameters"), "{e}");
+        // Bytes whose pending commands do not match the sensor's count: kept as they came,
+        // and refused by name.
+        let bytes = postcard::to_allocvec(&SerializedController {
+            controller: c.controller,
+            pending_commands: std::vec![CommandSample::ZERO; 3],
+        })
+        .unwrap();
+        let back: ControllerFmu = postcard::from_bytes(&bytes).unwrap();
+        let e = back.validate_restored(&vars, &v).unwrap_err();
+        assert!(e.contains("ring indices"), "{e}");
+    }
+
+    #[test]
+    fn overflow_from_huge_inputs_is_a_discard_naming_the_output() {
+        let (vars, _, mut v) = setup();
+        let mut c = ControllerFmu::instantiate(&vars, &v, Time::ZERO).unwrap();
+        set_sane_inputs(&vars, &mut v, 0);
+        c.do_step(&vars, &mut v, ms_step(0)).unwrap();
+        v.set_real(vars.reference[0][0], 1e308);
+        let e = c
+            .calculate_outputs(
+                &vars,
+                &mut v,
+                Point {
+                    time: ms_step(1).start,
+                    inputs_set: true,
+                },
+            )
+            .unwrap_err();
+        assert!(
+            e.starts_with("`u_x` overflowed to a non-finite value"),
+            "{e}"
+        );
+        let Err(StepError::Discard(msg)) = c.do_step(&vars, &mut v, ms_step(1)) else {
+            panic!("not a discard")
+        };
+        assert_eq!(msg, e);
+        // Nothing changed: with a sane reference the step goes on.
+        v.set_real(vars.reference[0][0], 0.3);
+        c.do_step(&vars, &mut v, ms_step(1)).unwrap();
     }
 
     #[test]

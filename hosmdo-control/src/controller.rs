@@ -4,7 +4,7 @@
 //! Channels: roll (phi, omega_x, tau_x, J_x), pitch (theta, omega_y, tau_y, J_y),
 //! yaw (psi, omega_z, tau_z, J_z).
 //!
-//! # Timing contract (equations.md, "When a sample is new")
+//! # Timing contract
 //!
 //! * [`AttitudeController::evaluate`] is pure: the outputs for a sample taken at t, computed
 //!   from the committed state, and the state that sample would commit. Call it as often as
@@ -16,8 +16,15 @@
 //!   over the step with the sample held; for `implicit` it does nothing.
 //! * [`AttitudeController::update`] is the three in a row, for a plain fixed-rate loop.
 //!
-//! A step with no new sample calls neither evaluate nor commit: the outputs stay
-//! [`AttitudeController::outputs`], and a held sample is never absorbed twice.
+//! Every communication point is a sample: an FMU step evaluates and commits the inputs as they
+//! stand, whether or not they were set again, so a master that feeds constant inputs once gets
+//! the trajectory of one that sets them every step. What is "new" only decides what a read
+//! between a step and the next set shows: [`AttitudeController::outputs`] (the committed
+//! sample) until an input is set, then the evaluation of the current inputs.
+//!
+//! Work per call is bounded: the observers' implicit solve takes at most
+//! [`crate::MAX_SOLVER_ITERATIONS`] evaluations, and the virtual sensor consumes at most
+//! `delay_capacity` (<= [`crate::range::DELAY_CAPACITY`]) commands.
 
 use crate::error::ControlError;
 use crate::laws::{
@@ -215,7 +222,45 @@ const REFERENCE_NAMES: [[&str; 4]; 3] = [
     ["theta_ref", "theta_ref_d1", "theta_ref_d2", "theta_ref_d3"],
     ["psi_ref", "psi_ref_d1", "psi_ref_d2", "psi_ref_d3"],
 ];
-const COMMAND_NAMES: [&str; 3] = ["u_x", "u_y", "u_z"];
+/// Per axis, in the order `evaluate` checks them: u, e1, e2, e3, then the estimates.
+const OUTPUT_NAMES: [[&str; 10]; 3] = [
+    [
+        "u_x",
+        "roll.e1",
+        "roll.e2",
+        "roll.e3",
+        "roll.f1_hat",
+        "roll.f1_d1_hat",
+        "roll.f1_d2_hat",
+        "roll.f2_hat",
+        "roll.f2_d1_hat",
+        "roll.f3_hat",
+    ],
+    [
+        "u_y",
+        "pitch.e1",
+        "pitch.e2",
+        "pitch.e3",
+        "pitch.f1_hat",
+        "pitch.f1_d1_hat",
+        "pitch.f1_d2_hat",
+        "pitch.f2_hat",
+        "pitch.f2_d1_hat",
+        "pitch.f3_hat",
+    ],
+    [
+        "u_z",
+        "yaw.e1",
+        "yaw.e2",
+        "yaw.e3",
+        "yaw.f1_hat",
+        "yaw.f1_d1_hat",
+        "yaw.f1_d2_hat",
+        "yaw.f2_hat",
+        "yaw.f2_d1_hat",
+        "yaw.f3_hat",
+    ],
+];
 const F1_NAMES: [&str; 3] = ["roll.f1_hat", "pitch.f1_hat", "yaw.f1_hat"];
 const F2_NAMES: [&str; 3] = ["roll.f2_hat", "pitch.f2_hat", "yaw.f2_hat"];
 const F3_NAMES: [&str; 3] = ["roll.f3_hat", "pitch.f3_hat", "yaw.f3_hat"];
@@ -485,6 +530,60 @@ impl AttitudeController {
         &self.state.axes[axis.index()]
     }
 
+    /// Whether a controller that may come from foreign bytes (a restored FMU state) is one this
+    /// code could have produced with `params`, `delay_buffer` its delay line: the same valid
+    /// parameters, observers built on them with finite states, finite outputs and sample time,
+    /// a consistent virtual sensor. [`ControlError::CorruptState`] says what is wrong.
+    pub fn check_state(
+        &self,
+        params: &ControllerParams,
+        delay_buffer: &[CommandSample],
+    ) -> Result<(), ControlError> {
+        let corrupt = |what| Err(ControlError::CorruptState { what });
+        if self.params != *params {
+            return corrupt("the controller was built with other parameters");
+        }
+        params.validate()?;
+        let s = &self.state;
+        if !s.time.is_finite() || (s.samples == 0 && s.advanced) {
+            return corrupt("the sample time or count is inconsistent");
+        }
+        for (a, axis) in s.axes.iter().enumerate() {
+            let p = &params.axes[a];
+            let eps = [1.0, params.inertia[a], params.actuator_time_constant];
+            let ok = observer_ok(&axis.hosmdo1, eps[0], &p.hosmdo1)
+                && observer_ok(&axis.hosmdo2, eps[1], &p.hosmdo2)
+                && observer_ok(&axis.hosmdo3, eps[2], &p.hosmdo3);
+            if !ok {
+                return corrupt(CORRUPT_OBSERVER[a]);
+            }
+            let held = [axis.rate, axis.torque, axis.command];
+            let out = &s.outputs;
+            let finite = held
+                .iter()
+                .chain(&out.axes[a].to_array())
+                .chain([&out.u[a], &out.torque[a]])
+                .all(|v| v.is_finite());
+            if !finite {
+                return corrupt(CORRUPT_CHANNEL[a]);
+            }
+        }
+        let expected = VirtualTorqueSensor::new(
+            params.actuator_time_constant,
+            params.actuator_delay,
+            params.initial_torque,
+            params.delay_capacity,
+        )?;
+        if params.torque_source == TorqueSource::VirtualSensor {
+            s.virtual_sensor
+                .check_state(&expected, delay_buffer)
+                .or_else(corrupt)?;
+        } else if !delay_buffer.is_empty() {
+            return corrupt("a delay line is present with measured torque");
+        }
+        Ok(())
+    }
+
     /// The virtual torque sensor (unused with measured torque).
     pub fn virtual_sensor(&self) -> &VirtualTorqueSensor {
         &self.state.virtual_sensor
@@ -599,12 +698,10 @@ impl AttitudeController {
                 )
             };
             let u = saturate(law.command, params.command_limit);
-            let finite = [u, law.e1, law.e2, law.e3, f1, f1_d1, f1_d2, f2, f2_d1, f3]
-                .iter()
-                .all(|v| v.is_finite());
-            if !finite {
+            let values = [u, law.e1, law.e2, law.e3, f1, f1_d1, f1_d2, f2, f2_d1, f3];
+            if let Some(i) = values.iter().position(|v| !v.is_finite()) {
                 return Err(ControlError::NonFiniteResult {
-                    name: COMMAND_NAMES[a],
+                    name: OUTPUT_NAMES[a][i],
                 });
             }
             next.axes[a] = AxisState {
@@ -725,6 +822,33 @@ impl AttitudeController {
     }
 }
 
+const CORRUPT_OBSERVER: [&str; 3] = [
+    "a roll observer is not built on the parameters or its state is not finite",
+    "a pitch observer is not built on the parameters or its state is not finite",
+    "a yaw observer is not built on the parameters or its state is not finite",
+];
+const CORRUPT_CHANNEL: [&str; 3] = [
+    "the roll channel's held sample or outputs are not finite",
+    "the pitch channel's held sample or outputs are not finite",
+    "the yaw channel's held sample or outputs are not finite",
+];
+
+/// An observer restored from bytes is built on `epsilon` and `gains`, its state finite.
+fn observer_ok<const N: usize>(
+    o: &HosmdoObserver<N>,
+    epsilon: f64,
+    gains: &HosmdoGains<N>,
+) -> bool {
+    let finite = [o.last_measurement(), o.sigma(), o.lag_step()]
+        .iter()
+        .chain(o.states())
+        .all(|v| v.is_finite());
+    finite
+        && o.lag_step() >= 0.0
+        && o.epsilon().to_bits() == epsilon.to_bits()
+        && o.gains() == gains
+}
+
 fn saturate(u: f64, limit: f64) -> f64 {
     if limit > 0.0 {
         u.clamp(-limit, limit)
@@ -760,4 +884,86 @@ fn check_sample(sample: &Sample, source: TorqueSource) -> Result<(), ControlErro
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::vec;
+
+    /// A controller with the virtual sensor after `steps` samples of 1 ms, and its ring.
+    fn running(steps: usize) -> (AttitudeController, std::vec::Vec<CommandSample>) {
+        let params = ControllerParams {
+            torque_source: TorqueSource::VirtualSensor,
+            delay_capacity: 64,
+            ..ControllerParams::default()
+        };
+        let mut c = AttitudeController::new(params).unwrap();
+        let mut ring = vec![CommandSample::ZERO; 64];
+        for k in 0..steps {
+            let t = k as f64 * 1e-3;
+            let mut sample = Sample {
+                attitude: [0.1 * t, -0.05, 0.02],
+                ..Sample::default()
+            };
+            sample.reference[1].angle = 0.3;
+            c.update(&sample, t, 1e-3, &mut ring).unwrap();
+        }
+        (c, ring)
+    }
+
+    #[test]
+    fn check_state_accepts_what_the_controller_produces_and_names_corruption() {
+        let (c, ring) = running(20);
+        let params = *c.params();
+        assert_eq!(c.check_state(&params, &ring), Ok(()));
+        assert_eq!(
+            AttitudeController::new(params)
+                .unwrap()
+                .check_state(&params, &ring),
+            Ok(())
+        );
+
+        type Corrupt = fn(&mut AttitudeController, &mut std::vec::Vec<CommandSample>);
+        let cases: [(Corrupt, &str); 8] = [
+            (
+                |c, _| c.state.axes[1].hosmdo2.sigma_mut_for_tests(f64::NAN),
+                "pitch observer",
+            ),
+            (
+                |c, _| c.state.axes[0].command = f64::INFINITY,
+                "roll channel",
+            ),
+            (|c, _| c.state.outputs.axes[2].e1 = f64::NAN, "yaw channel"),
+            (|c, _| c.state.time = f64::NAN, "sample time"),
+            (|c, _| c.params.inertia[0] = 0.2, "other parameters"),
+            (
+                |c, r| {
+                    let last = c
+                        .state
+                        .virtual_sensor
+                        .pending_slot(c.virtual_sensor().pending() - 1);
+                    r[last.unwrap()].time = 1.0;
+                },
+                "after its time",
+            ),
+            (|_, r| r.truncate(10), "ring indices"),
+            (
+                |c, r| {
+                    let slot = c.state.virtual_sensor.pending_slot(0).unwrap();
+                    r[slot].command[1] = f64::NAN;
+                },
+                "non-finite command",
+            ),
+        ];
+        for (corrupt, what) in cases {
+            let (mut c, mut ring) = running(20);
+            corrupt(&mut c, &mut ring);
+            let e = c.check_state(&params, &ring).unwrap_err();
+            let ControlError::CorruptState { what: got } = e else {
+                panic!("{what}: {e:?}")
+            };
+            assert!(got.contains(what), "{what}: {got}");
+        }
+    }
 }

@@ -135,7 +135,7 @@ impl<const N: usize> HosmdoObserver<N> {
         if gains.first_invalid().is_some() {
             return Err(ControlError::InvalidParameter {
                 name: "beta",
-                requirement: "in the range of crate::range::BETA",
+                requirement: "within 1e-6 to 1e6 (range::BETA)",
             });
         }
         if !measurement.is_finite() {
@@ -151,6 +151,12 @@ impl<const N: usize> HosmdoObserver<N> {
             z: [0.0; N],
             lag_step: 0.0,
         })
+    }
+
+    /// Overwrites sigma, to build corrupt states in tests.
+    #[cfg(test)]
+    pub(crate) fn sigma_mut_for_tests(&mut self, sigma: f64) {
+        self.sigma = sigma;
     }
 
     /// eps of the observed system.

@@ -159,6 +159,13 @@ impl VirtualTorqueSensor {
         self.len
     }
 
+    /// Index in the caller's buffer of the `i`-th pending command (0: the oldest), for a
+    /// caller that stores only the pending commands and rebuilds the ring; `None` when `i` is
+    /// not pending.
+    pub fn pending_slot(&self, i: usize) -> Option<usize> {
+        (i < self.len && self.head < self.capacity).then(|| (self.head + i) % self.capacity)
+    }
+
     /// tau(t) (N m) without changing the sensor; `t` not before [`Self::time`].
     pub fn torque_at(&self, t: f64, buffer: &[CommandSample]) -> Result<[f64; 3], ControlError> {
         self.advanced_to(t, buffer).map(|sensor| sensor.torque)
@@ -167,6 +174,9 @@ impl VirtualTorqueSensor {
     /// The sensor moved to time `t` (s): the pending commands that start acting by `t` are
     /// consumed (the buffer is only read; the ring head moves in the returned state).
     /// The first call fixes the start time, with the actuator at rest at tau_0.
+    ///
+    /// Work: one exponential per pending command that starts acting, at most `delay_capacity`
+    /// (<= [`range::DELAY_CAPACITY`]) per call, plus one.
     pub fn advanced_to(&self, t: f64, buffer: &[CommandSample]) -> Result<Self, ControlError> {
         self.check_buffer(buffer.len())?;
         if !t.is_finite() || (self.started && t < self.time) {
@@ -234,6 +244,52 @@ impl VirtualTorqueSensor {
         }
         buffer[(self.head + self.len) % self.capacity] = sample;
         self.len += 1;
+        Ok(())
+    }
+
+    /// Whether a sensor that may come from foreign bytes is one [`Self::new`] with these
+    /// arguments, then pushes and advances, could have produced, with `buffer` its delay line:
+    /// indices inside the ring, finite values, pending commands in time order. Says what is
+    /// wrong.
+    pub fn check_state(
+        &self,
+        expected: &VirtualTorqueSensor,
+        buffer: &[CommandSample],
+    ) -> Result<(), &'static str> {
+        let same_bits =
+            |a: &[f64], b: &[f64]| a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits());
+        if !same_bits(
+            &[self.time_constant, self.delay],
+            &[expected.time_constant, expected.delay],
+        ) || !same_bits(&self.initial_torque, &expected.initial_torque)
+            || self.capacity != expected.capacity
+        {
+            return Err("the virtual sensor was built with other parameters (T_a, t_d, tau_*_0, delay_capacity)");
+        }
+        if buffer.len() != self.capacity || self.head >= self.capacity || self.len > self.capacity {
+            return Err("the virtual sensor's ring indices do not fit its delay line");
+        }
+        if !self.started && self.len > 0 {
+            return Err("the virtual sensor holds commands before its start");
+        }
+        let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
+        if !finite(&[self.time]) || !finite(&self.torque) || !finite(&self.acting_command) {
+            return Err("the virtual sensor's state is not finite");
+        }
+        let mut last = f64::NEG_INFINITY;
+        for i in 0..self.len {
+            let entry = buffer[(self.head + i) % self.capacity];
+            if !finite(&[entry.time]) || !finite(&entry.command) {
+                return Err("the virtual sensor's delay line holds a non-finite command");
+            }
+            if entry.time < last {
+                return Err("the virtual sensor's delay line is not in time order");
+            }
+            last = entry.time;
+        }
+        if self.started && last > self.time {
+            return Err("the virtual sensor's delay line holds a command after its time");
+        }
         Ok(())
     }
 
