@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="QuadrotorAttitudePlant" guid="{32a5a204-5384-5d3e-8cf1-7f9676b01441}" description="Quadrotor attitude dynamics: ZYX Euler kinematics, rigid body with gyroscopic coupling, first-order-plus-time-delay actuator per axis" version="0.1.0" generationTool="fmi2-export (Rust)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="QuadrotorAttitudePlant" guid="{01cb2c48-a269-5162-9f46-9e5b52999fc3}" description="Quadrotor attitude dynamics: ZYX Euler kinematics, rigid body with gyroscopic coupling, first-order-plus-time-delay actuator per axis" version="0.1.0" generationTool="fmi2-export (Rust)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="quadrotor_attitude_plant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N.m">
@@ -160,7 +160,7 @@
       <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="theta_0" valueReference="39" description="initial theta" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="-1.57" max="1.57" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1.5707863267948965" max="1.5707863267948965" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="psi_0" valueReference="40" description="initial psi" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0.0"/>

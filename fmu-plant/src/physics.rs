@@ -50,7 +50,7 @@ pub const GIMBAL_MAX_TURN: f64 = 0.05;
 /// inertias and torques in these ranges overflows, and every t + t_d stays far inside the tick
 /// range.
 pub mod range {
-    use std::f64::consts::PI;
+    use std::f64::consts::{FRAC_PI_2, PI};
 
     /// `J_*` (kg m^2): a 30 g micro drone has ~1e-5, a heavy-lift octocopter ~10.
     pub const INERTIA: (f64, f64) = (1e-6, 1e3);
@@ -60,9 +60,10 @@ pub mod range {
     pub const DELAY: (f64, f64) = (0.0, 1.0);
     /// `phi_0`, `psi_0` (rad): the Euler angles' own range.
     pub const ANGLE: (f64, f64) = (-PI, PI);
-    /// `theta_0` (rad): +-89.95 deg, |cos(theta_0)| >= 8e-4, clear of the gimbal-lock bound
-    /// [`super::GIMBAL_COS_MIN`].
-    pub const PITCH: (f64, f64) = (-1.57, 1.57);
+    /// `theta_0` (rad): up to 1e-5 rad from +-90 deg, so |cos(theta_0)| >= 1e-5 stays ten
+    /// times clear of the gimbal-lock bound [`super::GIMBAL_COS_MIN`] (a start nearer the pole
+    /// could not take a single step).
+    pub const PITCH: (f64, f64) = (-(FRAC_PI_2 - 1e-5), FRAC_PI_2 - 1e-5);
     /// `omega_*_0` (rad/s): gyros saturate at ~35 rad/s (2000 deg/s); a flip peaks near 20.
     pub const RATE: (f64, f64) = (-100.0, 100.0);
     /// `tau_*_0` (N m): arm length times thrust of the largest multirotors, with margin.
@@ -1696,9 +1697,11 @@ mod tests {
                         for k in 0..3 {
                             let t = plant.truth([0.02; 3], [0.05; 3]);
                             assert!(plant.checked_truth([0.02; 3], [0.05; 3]).is_ok(), "{t:?}");
-                            // Near the gimbal bound a Discard is allowed; nothing else is.
+                            // Near the gimbal bound a refusal as gimbal lock (a Discard) is
+                            // allowed; nothing else is.
                             match plant.step(k * MS, MS, [0.02; 3], [0.05; 3]) {
-                                Ok(()) | Err(PlantError::GimbalLock { .. }) => {}
+                                Ok(()) => {}
+                                Err(PlantError::GimbalLock { .. }) => break,
                                 Err(e) => panic!("{name} = {value}: {e}"),
                             }
                         }

@@ -400,55 +400,61 @@ def test_setting_inputs_twice_changes_nothing(fmu_dir, record_property, disc):
             )
 
 
-def test_held_sample_not_absorbed_twice(fmu_dir, record_property):
-    """(a) Outputs read right after fmi2DoStep (no new input) equal those read before it.
-    (b) Idle steps (no input set) advance time only: a controller sampled every 2 ms but stepped
-    every 1 ms (inputs set before every other step) gives, at each sample, the outputs of a
-    controller stepped every 2 ms with the same samples (implicit: h = t_k - t_last sample).
-    Closed loop, 2 s: the 2 ms controller drives the plant, the 1 ms one is a shadow."""
+def test_held_inputs_are_committed_at_every_step_whoever_sets_them(fmu_dir, record_property):
+    """Every fmi2DoStep commits a sample from the inputs as they stand (FMI 2.0 has no "no new
+    input"). Closed loop, 2 s at 1 ms, inputs changing every 2 ms: controller `every` has its
+    (unchanged) inputs set again before the odd steps, controller `once` only before the even
+    ones. (a) Both give bit-identical outputs after every step and after every set of new
+    values: how often a master sets unchanged values does not change the physics. (b) Outputs
+    read right after fmi2DoStep (no input set since) equal those read before it: they describe
+    the sample the step committed. (c) The step with held inputs commits that sample again at
+    t + h, so the observers move on."""
     stop, h = 2.0, 1e-3
     ref = Direct(fmu_dir, "AttitudeReference", "reference", {}, stop)
-    a = Direct(fmu_dir, "HosmdoAttitudeController", "controller_2ms", {}, stop)
-    b = Direct(fmu_dir, "HosmdoAttitudeController", "controller_1ms", {}, stop)
+    every = Direct(fmu_dir, "HosmdoAttitudeController", "controller_every", {}, stop)
+    once = Direct(fmu_dir, "HosmdoAttitudeController", "controller_once", {}, stop)
     plt = Direct(fmu_dir, "QuadrotorAttitudePlant", "plant", dict(cosim.PAPER_DISTURBANCE), stop)
-    after_step_mismatch, idle_mismatch = [], []
-    max_ab, scale_ab = 0.0, 0.0
+    after_step_mismatch, style_mismatch = [], []
+    max_held_change = 0.0
     try:
         n = int(round(stop / h))
         for k in range(0, n + 1, 2):
             t = k * h
             inputs = np.concatenate([plt.get(cosim.MEASURED), ref.get(cosim.REF_SIGNALS)])
-            a.set(CTL_INPUTS, inputs)
-            b.set(CTL_INPUTS, inputs)
-            oa, ob = a.get(CTL_OUTPUTS), b.get(CTL_OUTPUTS)
-            max_ab = max(max_ab, float(np.max(np.abs(oa - ob))))
-            scale_ab = max(scale_ab, float(np.max(np.abs(oa))))
+            every.set(CTL_INPUTS, inputs)
+            once.set(CTL_INPUTS, inputs)
+            oa, ob = every.get(CTL_OUTPUTS), once.get(CTL_OUTPUTS)
+            if not np.array_equal(oa, ob):
+                style_mismatch.append(t)
             plt.set(cosim.COMMANDS, oa[:3])
             if k >= n:
                 break
-            a.step(t, 2 * h)
-            b.step(t, h)
-            if not np.array_equal(a.get(CTL_OUTPUTS), oa):
-                after_step_mismatch.append(("2ms", t))
-            if not np.array_equal(b.get(CTL_OUTPUTS), ob):
-                after_step_mismatch.append(("1ms", t))
-            b.step(t + h, h)  # no new sample
-            if not np.array_equal(b.get(CTL_OUTPUTS), ob):
-                idle_mismatch.append(t + h)
+            for c, o in ((every, oa), (once, ob)):
+                c.step(t, h)
+                if not np.array_equal(c.get(CTL_OUTPUTS), o):
+                    after_step_mismatch.append((c, t))
+            every.set(CTL_INPUTS, inputs)  # the same values again; `once` sets nothing
+            # A read after a set shows the evaluation of the held sample at t + h (the one the
+            # next step commits); without a set, the outputs the step at t committed. Only
+            # this read depends on whether inputs were set.
+            held = every.get(CTL_OUTPUTS)
+            max_held_change = max(max_held_change, float(np.max(np.abs(held - oa))))
+            if not np.array_equal(once.get(CTL_OUTPUTS), ob):
+                after_step_mismatch.append((once, t))
+            every.step(t + h, h)
+            once.step(t + h, h)
+            if not np.array_equal(every.get(CTL_OUTPUTS), once.get(CTL_OUTPUTS)):
+                style_mismatch.append(t + h)
             for j in (0, 1):
                 ref.step(t + j * h, h)
                 plt.step(t + j * h, h)
     finally:
-        for c in (ref, a, b, plt):
+        for c in (ref, every, once, plt):
             c.close()
-    record_property("max_abs_diff_2ms_vs_1ms_with_idle_steps", max_ab)
-    print(f"  max |outputs(2 ms) - outputs(1 ms + idle)| = {max_ab:.3g} (outputs up to {scale_ab:.3g})")
-    assert not after_step_mismatch, f"outputs changed across fmi2DoStep with no new sample: {after_step_mismatch[:5]}"
-    assert not idle_mismatch, f"outputs changed across an idle step (no new sample) at t = {idle_mismatch[:5]}"
-    assert max_ab <= 1e-9 * max(scale_ab, 1.0), (
-        f"a controller stepped every 1 ms with samples every 2 ms differs from one stepped every 2 ms "
-        f"by {max_ab:.3g} (outputs up to {scale_ab:.3g}): a held sample was absorbed twice or an idle step did work"
-    )
+    record_property("max_change_of_outputs_over_a_held_step", max_held_change)
+    assert not style_mismatch, f"setting unchanged inputs again changed the outputs at t = {style_mismatch[:5]}"
+    assert not after_step_mismatch, f"outputs changed across fmi2DoStep with no input set: {after_step_mismatch[:5]}"
+    assert max_held_change > 1e-6, "the step with held inputs committed nothing"
 
 
 # --- 9: master order ---------------------------------------------------------------------------
