@@ -92,7 +92,7 @@ impl Fmi2Model for Integrator {
     fn declare(t: &mut TableBuilder) -> V {
         let u = t.real_input("u", "N.m", 0.0, "");
         let x = t.real_output("x", "rad", Dependencies::None, "");
-        let k = t.real_parameter("k", "1/s", 1.0, ParamBounds::AtLeast(0.5), "");
+        let k = t.real_parameter("k", "1/s", 1.0, ParamBounds::Range(0.5, 1e3), "");
         t.enum_parameter("choice", &CHOICE, "");
         V { u, x, k }
     }

@@ -400,48 +400,64 @@ def test_setting_inputs_twice_changes_nothing(fmu_dir, record_property, disc):
             )
 
 
-def test_held_inputs_commit_whether_or_not_they_are_set_again(fmu_dir, record_property):
-    """FMI 2.0 has no notion of "no input set since the last step": every fmi2DoStep commits
-    the inputs as they stand. (a) Outputs read right after fmi2DoStep (no new input) equal
-    those read before it. (b) A controller whose held inputs are set again before every 1 ms
-    step and one whose inputs are set only when they change (every other step) compute
-    bit-identical outputs at every step. Closed loop, 2 s: the first controller drives the
-    plant, the second is a shadow."""
+def test_held_inputs_are_committed_at_every_step_whoever_sets_them(fmu_dir, record_property):
+    """Every fmi2DoStep commits a sample from the inputs as they stand (FMI 2.0 has no "no new
+    input"). Closed loop, 2 s at 1 ms, inputs changing every 2 ms: controller `every` has its
+    (unchanged) inputs set again before the odd steps, controller `once` only before the even
+    ones. (a) Both give bit-identical outputs after every step and after every set of new
+    values: how often a master sets unchanged values does not change the physics. (b) Outputs
+    read right after fmi2DoStep (no input set since) equal those read before it: they describe
+    the sample the step committed. (c) The step with held inputs commits that sample again at
+    t + h, so the observers move on."""
     stop, h = 2.0, 1e-3
     ref = Direct(fmu_dir, "AttitudeReference", "reference", {}, stop)
-    a = Direct(fmu_dir, "HosmdoAttitudeController", "controller_every_step", {}, stop)
-    b = Direct(fmu_dir, "HosmdoAttitudeController", "controller_on_change", {}, stop)
+    every = Direct(fmu_dir, "HosmdoAttitudeController", "controller_every", {}, stop)
+    once = Direct(fmu_dir, "HosmdoAttitudeController", "controller_once", {}, stop)
     plt = Direct(fmu_dir, "QuadrotorAttitudePlant", "plant", dict(cosim.PAPER_DISTURBANCE), stop)
     after_step_mismatch, style_mismatch = [], []
+    max_held_change = 0.0
     try:
         n = int(round(stop / h))
-        inputs = None
-        for k in range(n + 1):
+        for k in range(0, n + 1, 2):
             t = k * h
-            if k % 2 == 0:  # a new sample every 2 ms, held in between
-                inputs = np.concatenate([plt.get(cosim.MEASURED), ref.get(cosim.REF_SIGNALS)])
-                b.set(CTL_INPUTS, inputs)
-            a.set(CTL_INPUTS, inputs)
-            oa = a.get(CTL_OUTPUTS)
+            inputs = np.concatenate([plt.get(cosim.MEASURED), ref.get(cosim.REF_SIGNALS)])
+            every.set(CTL_INPUTS, inputs)
+            once.set(CTL_INPUTS, inputs)
+            oa, ob = every.get(CTL_OUTPUTS), once.get(CTL_OUTPUTS)
+            if not np.array_equal(oa, ob):
+                style_mismatch.append(t)
             plt.set(cosim.COMMANDS, oa[:3])
             if k >= n:
                 break
-            a.step(t, h)
-            b.step(t, h)
-            # Read after the step, before any set: both show what their step committed.
-            after_a, after_b = a.get(CTL_OUTPUTS), b.get(CTL_OUTPUTS)
-            if not np.array_equal(after_a, oa):
-                after_step_mismatch.append(t)
-            if not np.array_equal(after_a, after_b):
-                style_mismatch.append(t)
-            ref.step(t, h)
-            plt.step(t, h)
+            for c, o in ((every, oa), (once, ob)):
+                c.step(t, h)
+                if not np.array_equal(c.get(CTL_OUTPUTS), o):
+                    after_step_mismatch.append((c, t))
+            every.set(CTL_INPUTS, inputs)  # the same values again; `once` sets nothing
+            # A read after a set shows the evaluation of the held sample at t + h (the one the
+            # next step commits); without a set, the outputs the step at t committed. Only
+            # this read depends on whether inputs were set.
+            held = every.get(CTL_OUTPUTS)
+            max_held_change = max(max_held_change, float(np.max(np.abs(held - oa))))
+            if not np.array_equal(once.get(CTL_OUTPUTS), ob):
+                after_step_mismatch.append((once, t))
+            every.step(t + h, h)
+            once.step(t + h, h)
+            if not np.array_equal(every.get(CTL_OUTPUTS), once.get(CTL_OUTPUTS)):
+                style_mismatch.append(t + h)
+            for j in (0, 1):
+                ref.step(t + j * h, h)
+                plt.step(t + j * h, h)
     finally:
-        for c in (ref, a, b, plt):
+        for c in (ref, every, once, plt):
             c.close()
-    record_property("style_mismatches", len(style_mismatch))
-    assert not after_step_mismatch, f"outputs changed across fmi2DoStep with no new input: {after_step_mismatch[:5]}"
-    assert not style_mismatch, f"setting held inputs again changed the outputs at t = {style_mismatch[:5]}"
+    record_property("max_change_of_outputs_over_a_held_step", max_held_change)
+    assert not style_mismatch, f"setting unchanged inputs again changed the outputs at t = {style_mismatch[:5]}"
+    assert not after_step_mismatch, f"outputs changed across fmi2DoStep with no input set: {after_step_mismatch[:5]}"
+    assert max_held_change > 1e-6, "the step with held inputs committed nothing"
+
+
+# --- 9: master order ---------------------------------------------------------------------------
 
 
 def test_set_step_get_close_to_gauss_seidel(run, record_property):
