@@ -674,8 +674,6 @@ impl<M: Fmi2Model> Instance<M> {
 fn causality_phrase(c: Causality) -> &'static str {
     match c {
         Causality::Output => "an output",
-        Causality::Local => "a local variable",
-        Causality::CalculatedParameter => "a calculated parameter",
         Causality::Input => "an input",
         Causality::Parameter => "a parameter",
     }

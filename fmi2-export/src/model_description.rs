@@ -273,8 +273,7 @@ pub fn write(info: &ModelInfo, table: &VariableTable, guid: &str) -> Result<Stri
             let _ = write!(x, " initial=\"{}\"", init.as_str());
         }
         x.push_str(">\n      ");
-        let has_start = v.causality == Causality::Input
-            || matches!(v.initial, Some(Initial::Exact | Initial::Approx));
+        let has_start = v.causality == Causality::Input || v.initial == Some(Initial::Exact);
         match &v.ty {
             VarType::Real {
                 unit,
@@ -311,13 +310,6 @@ pub fn write(info: &ModelInfo, table: &VariableTable, guid: &str) -> Result<Stri
                 }
                 if has_start {
                     let _ = write!(x, " start=\"{}\"", start.unwrap_or(0));
-                }
-                x.push_str("/>\n");
-            }
-            VarType::Boolean { start } => {
-                x.push_str("<Boolean");
-                if has_start {
-                    let _ = write!(x, " start=\"{}\"", start.unwrap_or(false));
                 }
                 x.push_str("/>\n");
             }

@@ -12,20 +12,16 @@ use std::fmt::Write as _;
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Causality {
     Parameter,
-    CalculatedParameter,
     Input,
     Output,
-    Local,
 }
 
 impl Causality {
     pub fn as_str(self) -> &'static str {
         match self {
             Causality::Parameter => "parameter",
-            Causality::CalculatedParameter => "calculatedParameter",
             Causality::Input => "input",
             Causality::Output => "output",
-            Causality::Local => "local",
         }
     }
 }
@@ -33,20 +29,14 @@ impl Causality {
 /// FMI 2.0 variability of a variable.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Variability {
-    Constant,
     Fixed,
-    Tunable,
-    Discrete,
     Continuous,
 }
 
 impl Variability {
     pub fn as_str(self) -> &'static str {
         match self {
-            Variability::Constant => "constant",
             Variability::Fixed => "fixed",
-            Variability::Tunable => "tunable",
-            Variability::Discrete => "discrete",
             Variability::Continuous => "continuous",
         }
     }
@@ -56,7 +46,6 @@ impl Variability {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Initial {
     Exact,
-    Approx,
     Calculated,
 }
 
@@ -64,7 +53,6 @@ impl Initial {
     pub fn as_str(self) -> &'static str {
         match self {
             Initial::Exact => "exact",
-            Initial::Approx => "approx",
             Initial::Calculated => "calculated",
         }
     }
@@ -118,9 +106,6 @@ pub enum VarType {
         max: Option<i32>,
         start: Option<i32>,
     },
-    Boolean {
-        start: Option<bool>,
-    },
     Enumeration {
         ty: &'static EnumType,
         start: Option<i32>,
@@ -133,17 +118,15 @@ impl VarType {
         match self {
             VarType::Real { .. } => Access::Real,
             VarType::Integer { .. } | VarType::Enumeration { .. } => Access::Integer,
-            VarType::Boolean { .. } => Access::Boolean,
         }
     }
 
     /// The start value as stored in the instance's value array (all types are held as f64;
-    /// every i32 and bool is exact in an f64).
+    /// every i32 is exact in an f64).
     pub fn start_value(&self) -> f64 {
         match self {
             VarType::Real { start, .. } => start.unwrap_or(0.0),
             VarType::Integer { start, .. } => f64::from(start.unwrap_or(0)),
-            VarType::Boolean { start } => f64::from(u8::from(start.unwrap_or(false))),
             VarType::Enumeration { start, .. } => f64::from(start.unwrap_or(1)),
         }
     }
@@ -201,26 +184,16 @@ impl Variable {
         }
     }
 
-    /// May this variable be set before initialization and in initialization mode?
+    /// May this variable be set before initialization and in initialization mode? Inputs and
+    /// parameters; outputs are calculated.
     pub fn settable_before_init(&self) -> bool {
-        match self.causality {
-            Causality::Input => true,
-            Causality::Parameter => true,
-            Causality::Local | Causality::Output => {
-                self.variability != Variability::Constant
-                    && matches!(self.initial, Some(Initial::Exact | Initial::Approx))
-            }
-            Causality::CalculatedParameter => false,
-        }
+        matches!(self.causality, Causality::Input | Causality::Parameter)
     }
 
-    /// May this variable be set after initialization (step complete)?
+    /// May this variable be set after initialization (step complete)? Inputs only: every
+    /// parameter is fixed.
     pub fn settable_after_init(&self) -> bool {
-        match self.causality {
-            Causality::Input => true,
-            Causality::Parameter => self.variability == Variability::Tunable,
-            _ => false,
-        }
+        self.causality == Causality::Input
     }
 }
 
@@ -315,7 +288,6 @@ impl VariableTable {
                 }
                 Ok(())
             }
-            VarType::Boolean { .. } => Ok(()),
         }
     }
 }
