@@ -215,10 +215,6 @@ pub struct Instance<M: Fmi2Model> {
 }
 
 impl<M: Fmi2Model> Instance<M> {
-    pub fn new(logger: Logger) -> Self {
-        Self::from_interface(logger, Interface::shared())
-    }
-
     pub fn from_interface(logger: Logger, interface: &'static Interface<M>) -> Self {
         let Interface { table, vars, guid } = interface;
         let state = Self::initial_state(table);
