@@ -642,7 +642,7 @@ impl<M: Fmi2Model> Instance<M> {
             ));
         }
         match &s.model {
-            Some(m) => m.validate_restored(self.vars, &s.values)?,
+            Some(m) => m.validate_restored(self.vars, &s.values, s.time)?,
             None if matches!(
                 s.fsm,
                 FsmState::StepComplete | FsmState::StepFailed | FsmState::Terminated

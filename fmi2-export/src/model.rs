@@ -150,12 +150,17 @@ pub trait Fmi2Model: Clone + Send + Serialize + DeserializeOwned + 'static {
         step: Step,
     ) -> Result<(), StepError>;
 
-    /// Judges a state restored by `fmi2SetFMUstate` or `fmi2DeSerializeFMUstate`, after the
-    /// layer has checked every parameter and input in `values` as a set would. The model checks
-    /// what only it knows: its own evolving state is finite, consistent with the parameters
-    /// (buffer sizes, indices), and every later call on it works. A refusal names the culprit;
-    /// the restore then changes nothing.
-    fn validate_restored(&self, _vars: &Self::Vars, _values: &Values) -> Result<(), String> {
+    /// Judges a state restored by `fmi2DeSerializeFMUstate`, after the layer has checked every
+    /// parameter and input in `values` as a set would and the times. The model checks what only
+    /// it knows: its own evolving state is finite, consistent with the parameters (buffer
+    /// sizes, indices) and with the instance's time `now`, and every later call on it works.
+    /// A refusal names the culprit; the restore then changes nothing.
+    fn validate_restored(
+        &self,
+        _vars: &Self::Vars,
+        _values: &Values,
+        _now: Time,
+    ) -> Result<(), String> {
         Ok(())
     }
 

@@ -124,7 +124,7 @@ impl Fmi2Model for Integrator {
         self.steps += 1;
         Ok(())
     }
-    fn validate_restored(&self, v: &V, values: &Values) -> Result<(), String> {
+    fn validate_restored(&self, v: &V, values: &Values, _: Time) -> Result<(), String> {
         if !self.x.is_finite() {
             return Err(format!("x = {} is not finite", self.x));
         }
@@ -222,7 +222,7 @@ impl Fmi2Model for Panicky {
         assert!(self.panic_in != IN_STEP, "panic in do_step");
         Ok(())
     }
-    fn validate_restored(&self, _: &Vr, _: &Values) -> Result<(), String> {
+    fn validate_restored(&self, _: &Vr, _: &Values, _: Time) -> Result<(), String> {
         assert!(self.panic_in != IN_VALIDATE, "panic in validate_restored");
         Ok(())
     }

@@ -605,7 +605,7 @@ impl Fmi2Model for ControllerFmu {
         Ok(())
     }
 
-    fn validate_restored(&self, vars: &Vars, v: &Values) -> Result<(), String> {
+    fn validate_restored(&self, vars: &Vars, v: &Values, _now: Time) -> Result<(), String> {
         self.controller
             .check_state(&controller_params(vars, v), &self.delay_buffer)
             .map_err(|e| e.to_string())
@@ -814,7 +814,7 @@ mod tests {
             1_000_000,
             "rebuilt at full capacity"
         );
-        assert_eq!(back.validate_restored(&vars, &v), Ok(()));
+        assert_eq!(back.validate_restored(&vars, &v, Time::ZERO), Ok(()));
         let mut w = v.clone();
         for k in 100..200 {
             set_sane_inputs(&vars, &mut v, k);
@@ -834,14 +834,14 @@ mod tests {
     #[test]
     fn a_restored_state_must_fit_the_parameters() {
         let (vars, v, c) = virtual_sensor_run();
-        assert_eq!(c.validate_restored(&vars, &v), Ok(()));
+        assert_eq!(c.validate_restored(&vars, &v, Time::ZERO), Ok(()));
         let mut short = c.clone();
         short.delay_buffer.truncate(10);
-        let e = short.validate_restored(&vars, &v).unwrap_err();
+        let e = short.validate_restored(&vars, &v, Time::ZERO).unwrap_err();
         assert!(e.contains("ring indices"), "{e}");
         let mut other = v.clone();
         other.set_real(vars.j[0], 0.2);
-        let e = c.validate_restored(&vars, &other).unwrap_err();
+        let e = c.validate_restored(&vars, &other, Time::ZERO).unwrap_err();
         assert!(e.contains("other parameters"), "{e}");
         // Bytes whose pending commands do not match the sensor's count: kept as they came,
         // and refused by name.
@@ -851,7 +851,7 @@ mod tests {
         })
         .unwrap();
         let back: ControllerFmu = postcard::from_bytes(&bytes).unwrap();
-        let e = back.validate_restored(&vars, &v).unwrap_err();
+        let e = back.validate_restored(&vars, &v, Time::ZERO).unwrap_err();
         assert!(e.contains("ring indices"), "{e}");
     }
 

@@ -350,8 +350,9 @@ impl Fmi2Model for PlantFmu {
             })
     }
 
-    fn validate_restored(&self, vars: &Vars, v: &Values) -> Result<(), String> {
-        self.plant.check_restored(&plant_params(vars, v))
+    fn validate_restored(&self, vars: &Vars, v: &Values, now: Time) -> Result<(), String> {
+        self.plant
+            .check_restored(&plant_params(vars, v), now.ticks())
     }
 }
 
@@ -423,7 +424,7 @@ mod tests {
             end: Time::from_seconds(1e-3).unwrap(),
         };
         plant.do_step(&vars, &mut v, ms).unwrap();
-        assert_eq!(plant.validate_restored(&vars, &v), Ok(()));
+        assert_eq!(plant.validate_restored(&vars, &v, ms.end), Ok(()));
     }
 
     #[test]

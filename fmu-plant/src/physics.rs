@@ -758,7 +758,14 @@ impl QuadrotorPlant {
     /// Whether a plant that may come from foreign bytes is one this code could have produced
     /// with `params`: the same parameters, times in order and in range, a finite state clear of
     /// gimbal lock, and a consistent delay line. The error says what is wrong.
-    pub fn check_restored(&self, params: &PlantParams) -> Result<(), String> {
+    pub fn check_restored(&self, params: &PlantParams, now_ticks: i64) -> Result<(), String> {
+        if self.time_ticks != now_ticks {
+            return Err(format!(
+                "the plant state is at t = {} s, the instance at t = {} s",
+                self.time_ticks as f64 / TICKS_PER_SECOND as f64,
+                now_ticks as f64 / TICKS_PER_SECOND as f64
+            ));
+        }
         if self.params != *params {
             let differs = self
                 .params
@@ -1740,7 +1747,9 @@ mod tests {
         for k in 0..50 {
             plant.step(k * MS, MS, [0.01; 3], [0.0; 3]).unwrap();
         }
-        assert_eq!(plant.check_restored(&p), Ok(()));
+        assert_eq!(plant.check_restored(&p, 50 * MS), Ok(()));
+        let e = plant.check_restored(&p, 49 * MS).unwrap_err();
+        assert!(e.contains("the instance at t = 0.049 s"), "{e}");
         type Edit = fn(&mut QuadrotorPlant);
         let cases: [(Edit, &str); 6] = [
             (|q| q.x[4] = f64::NAN, "omega_y is not finite"),
@@ -1753,14 +1762,14 @@ mod tests {
         for (edit, what) in cases {
             let mut q = plant.clone();
             edit(&mut q);
-            let e = q.check_restored(&p).unwrap_err();
+            let e = q.check_restored(&p, q.time_ticks).unwrap_err();
             assert!(e.contains(what), "{what}: {e}");
         }
         let other = PlantParams {
             delay_capacity: 50,
             ..p.clone()
         };
-        let e = plant.check_restored(&other).unwrap_err();
+        let e = plant.check_restored(&other, 50 * MS).unwrap_err();
         assert!(e.contains("delay_capacity"), "{e}");
     }
 }

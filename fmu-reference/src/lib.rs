@@ -177,7 +177,7 @@ impl Fmi2Model for AttitudeReference {
 
     /// The only state is the trajectory, fixed by the parameters: a restored one must be theirs
     /// (bytes carrying another, e.g. frequency = 1e308, would give NaN outputs).
-    fn validate_restored(&self, vars: &Vars, v: &Values) -> Result<(), String> {
+    fn validate_restored(&self, vars: &Vars, v: &Values, _now: Time) -> Result<(), String> {
         if self.trajectory == trajectory(vars, v) {
             Ok(())
         } else {
@@ -201,13 +201,13 @@ mod tests {
         v.set_real(vars.profile, 2.0);
         v.set_real(vars.custom[1][4], 0.5);
         let good = AttitudeReference::instantiate(&vars, &v, Time::ZERO).unwrap();
-        assert_eq!(good.validate_restored(&vars, &v), Ok(()));
+        assert_eq!(good.validate_restored(&vars, &v, Time::ZERO), Ok(()));
         let mut bad = good.clone();
         let Trajectory::Custom(axes) = &mut bad.trajectory else {
             panic!()
         };
         axes[1].frequency = 1e308;
-        let e = bad.validate_restored(&vars, &v).unwrap_err();
+        let e = bad.validate_restored(&vars, &v, Time::ZERO).unwrap_err();
         assert!(e.contains("profile parameters"), "{e}");
         // And the table refuses the value a set would write.
         let var = &table.variables[vars.custom[1][4]];
