@@ -11,6 +11,7 @@ loop also run under valgrind, which reports any read of freed or foreign memory.
 from __future__ import annotations
 
 import pathlib
+import re
 import shutil
 import subprocess
 import sys
@@ -102,6 +103,27 @@ def test_hostile_calls_are_answered_and_valgrind_finds_nothing(master, fmu_dir, 
     r = subprocess.run(valgrind(str(master), "hostile", str(cfg)), capture_output=True, text=True,
                        timeout=600)
     assert r.returncode == 0, f"valgrind (exit {r.returncode}):\n{r.stdout}\n{r.stderr[-4000:]}"
+
+
+def heap_allocations(valgrind_stderr: str) -> int:
+    m = re.search(r"total heap usage: ([\d,]+) allocs", valgrind_stderr)
+    assert m, f"no heap summary in valgrind's output:\n{valgrind_stderr[-2000:]}"
+    return int(m.group(1).replace(",", ""))
+
+
+def test_the_closed_loop_allocates_nothing_per_step(master, fmu_dir, tmp_path, record_property):
+    """fmi2GetReal, fmi2SetReal and fmi2DoStep of the three shipped binaries, counted by
+    valgrind: a run of 1500 steps makes exactly as many heap allocations as one of 500."""
+    counts = []
+    for steps in (500, 1500):
+        cfg = write_config(fmu_dir, tmp_path, steps, 1e-3)
+        cmd = [a for a in valgrind(str(master), "loop", str(cfg), str(tmp_path / "a.bin"))
+               if a != "--quiet"]
+        r = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+        assert r.returncode == 0, r.stderr[-4000:]
+        counts.append(heap_allocations(r.stderr))
+    record_property("heap_allocations_500_1500_steps", counts)
+    assert counts[0] == counts[1], f"{counts[1] - counts[0]} allocations in 1000 more steps"
 
 
 def test_a_short_loop_under_valgrind(master, fmu_dir, tmp_path):
