@@ -2,6 +2,10 @@
 //! `target/fmu/<ModelName>.fmu` for each, then the system file `target/fmu/QuadrotorAttitudeLoop.ssp`
 //! (ssp.rs).
 //!
+//! `cargo xtask dist --debug` does the same with a debug build (overflow checks and debug
+//! assertions on) into `target/fmu-debug/`, so the bad-call tests can run where arithmetic
+//! overflow panics instead of wrapping (`FMU_DIR=target/fmu-debug pytest ...`).
+//!
 //! An FMU crate is any workspace package with `[package.metadata.fmu] model-name = "..."`;
 //! its model description is `modelDescription/<ModelName>.xml` (generated from the crate's
 //! variable table and checked by the crate's own test), its documentation fragment
@@ -32,6 +36,31 @@ struct Package {
     metadata: Option<serde_json::Value>,
 }
 
+/// Which cargo profile the FMU binaries come from.
+#[derive(Clone, Copy)]
+enum Profile {
+    Release,
+    Debug,
+}
+
+impl Profile {
+    /// The folder under the target directory where cargo puts this profile's artifacts.
+    fn target_subdir(self) -> &'static str {
+        match self {
+            Profile::Release => "release",
+            Profile::Debug => "debug",
+        }
+    }
+
+    /// Where the packaged FMUs go.
+    fn out_subdir(self) -> &'static str {
+        match self {
+            Profile::Release => "fmu",
+            Profile::Debug => "fmu-debug",
+        }
+    }
+}
+
 /// One FMU to package.
 struct FmuCrate {
     package: String,
@@ -42,10 +71,11 @@ struct FmuCrate {
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let result = match args.first().map(String::as_str) {
-        Some("dist") => dist(),
+        Some("dist") if args.len() == 1 => dist(Profile::Release),
+        Some("dist") if args.len() == 2 && args[1] == "--debug" => dist(Profile::Debug),
         _ => {
             eprintln!(
-                "usage: cargo xtask dist\n\n  dist   build the FMU crates (release) and write target/fmu/<ModelName>.fmu"
+                "usage: cargo xtask dist [--debug]\n\n  dist           build the FMU crates (release) and write target/fmu/<ModelName>.fmu\n  dist --debug   the same from a debug build (overflow checks on), into target/fmu-debug/"
             );
             return ExitCode::from(2);
         }
@@ -100,14 +130,17 @@ fn fmu_crates(meta: &Metadata) -> Vec<FmuCrate> {
     v
 }
 
-fn dist() -> Result<(), String> {
+fn dist(profile: Profile) -> Result<(), String> {
     let meta = metadata()?;
     let crates = fmu_crates(&meta);
     if crates.is_empty() {
         return Err("no workspace package declares [package.metadata.fmu] model-name".into());
     }
     let mut build = cargo();
-    build.args(["build", "--release", "--lib"]);
+    build.args(["build", "--lib"]);
+    if let Profile::Release = profile {
+        build.arg("--release");
+    }
     for c in &crates {
         build.args(["-p", &c.package]);
     }
@@ -115,12 +148,12 @@ fn dist() -> Result<(), String> {
         .status()
         .map_err(|e| format!("cannot run cargo build: {e}"))?;
     if !status.success() {
-        return Err("cargo build --release failed".into());
+        return Err(format!("cargo build ({}) failed", profile.target_subdir()));
     }
-    let out_dir = meta.target_directory.join("fmu");
+    let out_dir = meta.target_directory.join(profile.out_subdir());
     std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
     for c in &crates {
-        let fmu = package(&meta, c, &out_dir)?;
+        let fmu = package(&meta, c, profile, &out_dir)?;
         println!("wrote {}", fmu.display());
     }
     let packaged: Vec<&str> = crates.iter().map(|c| c.model_name.as_str()).collect();
@@ -133,7 +166,12 @@ fn read(path: &Path) -> Result<String, String> {
     std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))
 }
 
-fn package(meta: &Metadata, c: &FmuCrate, out_dir: &Path) -> Result<PathBuf, String> {
+fn package(
+    meta: &Metadata,
+    c: &FmuCrate,
+    profile: Profile,
+    out_dir: &Path,
+) -> Result<PathBuf, String> {
     let xml_path = meta
         .workspace_root
         .join("modelDescription")
@@ -152,7 +190,7 @@ fn package(meta: &Metadata, c: &FmuCrate, out_dir: &Path) -> Result<PathBuf, Str
     let id = &md.co_simulation.model_identifier;
     let lib = meta
         .target_directory
-        .join("release")
+        .join(profile.target_subdir())
         .join(format!("lib{}.so", c.package.replace('-', "_")));
     let binary = std::fs::read(&lib).map_err(|e| format!("{}: {e}", lib.display()))?;
     let equations = read(&c.dir.join("doc").join("equations.html")).unwrap_or_default();
