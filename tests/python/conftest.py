@@ -4,10 +4,15 @@ The FMUs are globbed at collection time, so a new FMU (the plant, the controller
 as soon as `cargo xtask dist` writes it, with no change here. Building them is not this
 suite's job: with no FMU at all, the tests fail and say what to run (a silent skip would
 let CI pass with nothing tested).
+
+FMU_DIR selects another folder of packaged FMUs, e.g. the debug build (overflow checks on)
+that `cargo xtask dist --debug` writes: `FMU_DIR=target/fmu-debug pytest tests/python/...`
+(a relative path is taken from the repository root).
 """
 
 from __future__ import annotations
 
+import os
 import sys
 from pathlib import Path
 
@@ -20,9 +25,14 @@ from fmi2_ctypes import Model  # noqa: E402
 from fmi2_runner import FmuUnderTest  # noqa: E402
 
 ROOT = HERE.parent.parent
-FMU_DIR = ROOT / "target" / "fmu"
+FMU_DIR = ROOT / os.environ["FMU_DIR"] if os.environ.get("FMU_DIR") else ROOT / "target" / "fmu"
 FMU_PATHS = sorted(FMU_DIR.glob("*.fmu"))
-NO_FMU = f"no FMU found in {FMU_DIR}: run `cargo xtask dist` in {ROOT} first"
+DIST_COMMAND = "cargo xtask dist --debug" if FMU_DIR.name == "fmu-debug" else "cargo xtask dist"
+NO_FMU = f"no FMU found in {FMU_DIR}: run `{DIST_COMMAND}` in {ROOT} first"
+
+
+def pytest_report_header(config):
+    return f"FMUs under test: {FMU_DIR} ({len(FMU_PATHS)} found)"
 
 
 def pytest_generate_tests(metafunc):
@@ -60,5 +70,14 @@ def reference_fmu(tmp_path_factory) -> FmuUnderTest:
     """AttitudeReference, for its model-specific tests."""
     p = FMU_DIR / "AttitudeReference.fmu"
     if not p.exists():
-        pytest.fail(f"{p} not found: run `cargo xtask dist` in {ROOT} first", pytrace=False)
+        pytest.fail(f"{p} not found: run `{DIST_COMMAND}` in {ROOT} first", pytrace=False)
     return extract(p, tmp_path_factory)
+
+
+@pytest.fixture(scope="session")
+def all_fmus(tmp_path_factory) -> dict[str, FmuUnderTest]:
+    """Every packaged FMU, extracted once, by model name: for tests that load several FMUs in
+    one process (foreign handles, closed loops)."""
+    if not FMU_PATHS:
+        pytest.fail(NO_FMU, pytrace=False)
+    return {p.stem: extract(p, tmp_path_factory) for p in FMU_PATHS}
