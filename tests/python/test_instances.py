@@ -66,34 +66,44 @@ def test_two_instances_interleaved_match_separate_runs(fmu):
     _check_pair(r, r["out_a"], r["out_b"])
 
 
+def _on_threads(jobs: dict) -> tuple[dict, dict]:
+    """Runs each job(barrier) on its own thread, all started together; (results, errors) by
+    key, an exception being reported rather than lost in its thread."""
+    barrier = threading.Barrier(len(jobs))
+    results: dict = {}
+
+    def run(key, job):
+        try:
+            results[key] = job(barrier)
+        except Exception as e:
+            barrier.abort()
+            results[key] = repr(e)
+
+    threads = [threading.Thread(target=run, args=kv) for kv in jobs.items()]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    errors = {k: v for k, v in results.items() if isinstance(v, str)}
+    return results, errors
+
+
 @scenario
 def threaded(ctx):
     b = ctx.binary
     pa, pb = {}, accepted_variant(b)
     prep_a, solo_a, st_a = _alone(ctx, "a", pa, 0, N_THREADED)
     prep_b, solo_b, st_b = _alone(ctx, "b", pb, 1, N_THREADED)
-    barrier = threading.Barrier(2)
-    results: dict[str, object] = {}
+    def worker(barrier, name, params, variant):
+        # Instantiated inside its thread, as libcosim's per-FMU worker threads do.
+        inst = b.instance(name)
+        prep = initialize(inst, params, variant=variant)
+        barrier.wait()  # start stepping together, so the calls overlap
+        outs, statuses, _ = run_steps(inst, N_THREADED, inst.model.step_size, inst.model.start_time, variant=variant)
+        inst.free()
+        return prep, outs, statuses
 
-    def worker(name, params, variant):
-        try:
-            # Instantiated inside its thread, as libcosim's per-FMU worker threads do.
-            inst = b.instance(name)
-            prep = initialize(inst, params, variant=variant)
-            barrier.wait()  # start stepping together, so the calls overlap
-            outs, statuses, _ = run_steps(inst, N_THREADED, inst.model.step_size, inst.model.start_time, variant=variant)
-            inst.free()
-            results[name] = (prep, outs, statuses)
-        except Exception as e:  # reported, not lost in the thread
-            barrier.abort()
-            results[name] = repr(e)
-
-    threads = [threading.Thread(target=worker, args=("a", pa, 0)), threading.Thread(target=worker, args=("b", pb, 1))]
-    for t in threads:
-        t.start()
-    for t in threads:
-        t.join()
-    errors = {k: v for k, v in results.items() if isinstance(v, str)}
+    results, errors = _on_threads({"a": lambda bar: worker(bar, "a", pa, 0), "b": lambda bar: worker(bar, "b", pb, 1)})
     if errors:
         return {"errors": errors}
     (pra, oa, sa), (prb, ob, sb) = results["a"], results["b"]
@@ -108,3 +118,84 @@ def test_two_instances_on_two_threads_match_separate_runs(fmu):
     assert all(s == OK for s in r["prep"])
     assert r["bad"] == []
     _check_pair(r, r["out_a"], r["out_b"])
+
+
+# --- what the README claims: 2 threads x 8 instances ---------------------------------------------
+
+THREADS, PER_THREAD, N_MANY = 2, 8, 300
+
+
+def _config(b, k: int):
+    """Instance k's parameters (every other one the accepted variant), input variant and start
+    time (so that an FMU without inputs, the reference, runs 16 different trajectories too)."""
+    return (accepted_variant(b) if k % 2 else {}), k, b.model.start_time + 0.0125 * k
+
+
+def _run_group(b, ks, barrier=None):
+    """Instances ks instantiated, initialized and stepped round-robin, one step each in turn,
+    on the calling thread; their outputs after each step and every status that was not OK."""
+    m = b.model
+    insts = {k: b.instance(f"i{k}") for k in ks}
+    bad = []
+    starts = {}
+    for k, inst in insts.items():
+        params, variant, starts[k] = _config(b, k)
+        bad += [(k, "init", s) for s in initialize(inst, params, start=starts[k], variant=variant) if s != OK]
+    if barrier is not None:
+        barrier.wait()
+    outs = {k: [] for k in ks}
+    h = m.step_size
+    for n in range(N_MANY):
+        for k, inst in insts.items():
+            t = starts[k] + n * h
+            if m.real_inputs:
+                st = inst.set_values(input_signal(m, t, k))
+                if st != OK:
+                    bad.append((k, n, st))
+            st = inst.do_step(t, h)
+            if st != OK:
+                bad.append((k, n, st))
+            outs[k].append(inst.read_outputs())
+    for inst in insts.values():
+        inst.free()
+    return outs, bad
+
+
+@scenario
+def many_threaded(ctx):
+    b = ctx.binary
+    n = THREADS * PER_THREAD
+    # Sequential: each instance on its own, one after the other.
+    solo, solo_bad = {}, []
+    for k in range(n):
+        o, bad = _run_group(b, [k])
+        solo.update(o)
+        solo_bad += bad
+    results, errors = _on_threads(
+        {j: (lambda bar, j=j: _run_group(b, range(j * PER_THREAD, (j + 1) * PER_THREAD), bar)) for j in range(THREADS)}
+    )
+    if errors:
+        return {"errors": errors}
+    threaded, bad = {}, []
+    for o, bd in results.values():
+        threaded.update(o)
+        bad += bd
+    differ = sorted(k for k in range(n) if threaded[k] != solo[k])
+    first = {}
+    for k in differ[:3]:
+        step = next(i for i, (a, c) in enumerate(zip(solo[k], threaded[k])) if a != c)
+        first[k] = step
+    distinct = len({tuple(map(tuple, solo[k])) for k in range(n)})
+    return {"errors": {}, "solo_bad": solo_bad, "bad": bad, "differ": differ, "first": first,
+            "distinct": distinct, "n": n}  # fmt: skip
+
+
+def test_two_threads_of_eight_instances_match_sequential_runs(fmu):
+    r = run_case(fmu, many_threaded)
+    assert r["errors"] == {}, r["errors"]
+    assert r["solo_bad"] == [] and r["bad"] == [], f"statuses not OK (instance, step, status): {(r['solo_bad'] + r['bad'])[:5]}"
+    assert r["distinct"] == r["n"], f"only {r['distinct']} of {r['n']} configurations differ: interference could hide"
+    assert r["differ"] == [], (
+        f"{len(r['differ'])} of {r['n']} instances run {THREADS} threads x {PER_THREAD} differ from their "
+        f"sequential runs (instance: first differing step): {r['first']}"
+    )
