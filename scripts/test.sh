@@ -1,6 +1,10 @@
 #!/usr/bin/env bash
 # The whole test suite: formatting, lints, Rust unit and integration tests, packaging, and the
-# pytest suites that drive the packaged FMUs through FMPy. CI runs exactly this.
+# pytest suites that drive the packaged FMUs through FMPy, then the bad-call battery and the
+# fuzzer again against a debug build (overflow checks on). CI runs exactly this.
+#
+# FUZZ_SECONDS: the fuzzer's budget over the three FMUs (default 120 s on the release build;
+# the debug pass gets FUZZ_DEBUG_SECONDS, default 45 s). FUZZ_SEED: its first seed (default 0).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
@@ -11,7 +15,17 @@ echo "== cargo clippy"
 cargo clippy --workspace --all-targets -- -D warnings
 echo "== cargo xtask dist"
 cargo xtask dist
+echo "== cargo xtask dist --debug"
+cargo xtask dist --debug
 echo "== cargo test (unit tests, then integration tests against target/fmu)"
 cargo test --workspace --quiet
-echo "== pytest"
-.venv/bin/python -m pytest -q tests/python
+# Both pytest passes run even if the first fails, so one CI run reports everything.
+status=0
+echo "== pytest (release FMUs in target/fmu, fuzzer ${FUZZ_SECONDS:-120} s)"
+.venv/bin/python -m pytest -q tests/python || status=1
+echo "== pytest: the bad-call battery and the fuzzer against the debug FMUs in target/fmu-debug"
+FMU_DIR=target/fmu-debug FUZZ_SECONDS="${FUZZ_DEBUG_SECONDS:-45}" .venv/bin/python -m pytest -q \
+    tests/python/test_call_sequence.py tests/python/test_instantiate.py tests/python/test_values.py \
+    tests/python/test_fmu_state.py tests/python/test_state_resealed.py tests/python/test_handles.py \
+    tests/python/test_fuzz.py || status=1
+exit $status
