@@ -150,6 +150,7 @@ class Slot:
         self.alive = True
         self.state: str | None = INST
         self.t = 0.0  # the master's time: sum of accepted steps, in floating point
+        self.last_change = "fmi2Instantiate"  # the last accepted call that changed it
 
     @property
     def label(self) -> str:
@@ -210,11 +211,18 @@ class Sequence:
             sys.stdout.write(s)
             sys.stdout.flush()
 
+    CHANGES = ("fmi2Set", "fmi2ExitInitializationMode", "fmi2EnterInitializationMode", "fmi2DoStep",
+               "fmi2Reset", "fmi2SetupExperiment")  # fmt: skip
+
     def call(self, fname: str, desc: str, *args):
         self.calls += 1
         self._write(f"{self.calls:4d} {fname}({desc})")
         r = self.b.fn(fname)(*args)
         self._write(f" -> {r}\n")
+        if r in (OK, WARNING) and fname.startswith(self.CHANGES) and "[usability probe]" not in desc:
+            for s in self.slots:
+                if s.alive and args and s.h == args[0]:
+                    s.last_change = f"#{self.calls} {fname}({desc})"
         return r
 
     def note(self, s: str) -> None:
@@ -367,7 +375,8 @@ class Sequence:
             tail = [r.text for r in slot.rec.records[-3:]]
             raise Violation(
                 f"after {after} was refused, {slot.label} is no longer usable in {st_model}: "
-                f"{what} returned {st}; last log lines: {tail}"
+                f"{what} returned {st}; the last accepted call that changed it was {slot.last_change}; "
+                f"last log lines: {tail}"
             )
 
     def after_call(self, fname: str, st: int, slot: Slot | None, n_before: int, refused_ok: bool = True) -> None:
