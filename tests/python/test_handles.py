@@ -192,20 +192,27 @@ def test_a_python_buffer_is_not_a_component(fmu):
 
 @scenario(fresh=True)
 def forged_copy_as_handle(ctx):
-    """A buffer holding a byte copy of a live instance: the magic number is right, but the
-    memory is not the instance (only a registry of live handles can tell)."""
+    """Handles near a live one, as a master that mangles or forges them would pass: one bit
+    changed, a later generation of the same slot, the handle's low 48 bits (what it would be if
+    it were an address), and a buffer holding the handle's bytes. A handle is opaque: none of
+    these may be taken for the live instance, and nothing may read memory through them."""
     inst = ctx.instance("original")
     initialize(inst)
-    forged = C.create_string_buffer(C.string_at(inst.h.value, 1024), 1024)
-    calls = _call_all(ctx.binary, C.addressof(forged))
-    ctx.binary.fn("fmi2FreeInstance")(C.addressof(forged))
+    h = inst.h.value
+    holder = C.create_string_buffer(h.to_bytes(8, "little"), 64)
+    forged = [h ^ 1, h ^ (1 << 21), (h + (2 << 20)) & (2**64 - 1), h & (2**48 - 1), C.addressof(holder)]
+    calls = {}
+    for f in forged:
+        for name, v in _call_all(ctx.binary, f).items():
+            calls[f"{name}({f:#x})"] = v
+        ctx.binary.fn("fmi2FreeInstance")(f)
     st = inst.do_step(inst.model.start_time, inst.model.step_size)
     return {"calls": calls, "original_step": st, "log": inst.log.dump()}
 
 
-def test_a_byte_copy_of_an_instance_is_not_a_component(fmu):
+def test_a_forged_handle_is_not_a_component(fmu):
     r = run_case(fmu, forged_copy_as_handle)
-    _assert_refused_and_usable(r, "a byte copy of a live instance (right magic number, other memory) as component")
+    _assert_refused_and_usable(r, "a forged neighbour of a live instance handle as component")
     assert r["original_step"] == OK, show(r["log"])
 
 
@@ -299,8 +306,10 @@ def foreign_states(ctx, other_dir: str | None):
     cases["(void*)0x10"] = 0x10
     cases["the instance handle"] = inst.h.value
     st, s = inst.get_state()
-    forged = C.create_string_buffer(C.string_at(s.value, 256), 256)
-    cases["byte copy of a live state"] = C.addressof(forged)
+    holder = C.create_string_buffer(s.value.to_bytes(8, "little"), 64)
+    cases["a buffer holding a live state's handle"] = C.addressof(holder)
+    cases["a live state's handle with one bit changed"] = s.value ^ 1
+    cases["a later generation of a live state's slot"] = (s.value + (2 << 20)) & (2**64 - 1)
     keep = []
     if other_dir is not None:
         ob = Fmi2Binary(other_dir)
