@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HosmdoAttitudeController" guid="{fccdcd9b-7ec8-5a5b-838f-b40e19df6b24}" description="Quadrotor attitude controller with high-order sliding-mode disturbance observers and actuator dynamics (FOPTD), sampled at the communication points" version="0.1.0" generationTool="fmi2-export (Rust)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="HosmdoAttitudeController" guid="{bf2da43c-f957-546a-bbb1-54eb79179c53}" description="Quadrotor attitude controller with high-order sliding-mode disturbance observers and actuator dynamics (FOPTD), sampled at the communication points" version="0.1.0" generationTool="fmi2-export (Rust)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="hosmdo_attitude_controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -67,67 +67,67 @@
   <DefaultExperiment startTime="0.0" stopTime="50.0" stepSize="0.001"/>
   <ModelVariables>
     <ScalarVariable name="phi" valueReference="0" description="measured Euler angle phi" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="theta" valueReference="1" description="measured Euler angle theta" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="psi" valueReference="2" description="measured Euler angle psi" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="omega_x" valueReference="3" description="measured body rate about x" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+      <Real unit="rad/s" displayUnit="deg/s" min="-10000.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="omega_y" valueReference="4" description="measured body rate about y" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+      <Real unit="rad/s" displayUnit="deg/s" min="-10000.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="omega_z" valueReference="5" description="measured body rate about z" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+      <Real unit="rad/s" displayUnit="deg/s" min="-10000.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="tau_x" valueReference="6" description="measured actuator torque about x (ignored with the virtual sensor)" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0"/>
+      <Real unit="N.m" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="tau_y" valueReference="7" description="measured actuator torque about y (ignored with the virtual sensor)" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0"/>
+      <Real unit="N.m" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="tau_z" valueReference="8" description="measured actuator torque about z (ignored with the virtual sensor)" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0"/>
+      <Real unit="N.m" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="phi_ref" valueReference="9" description="desired phi, derivative 0" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="theta_ref" valueReference="10" description="desired theta, derivative 0" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="psi_ref" valueReference="11" description="desired psi, derivative 0" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="phi_ref_d1" valueReference="12" description="desired phi, derivative 1" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+      <Real unit="rad/s" displayUnit="deg/s" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="theta_ref_d1" valueReference="13" description="desired theta, derivative 1" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+      <Real unit="rad/s" displayUnit="deg/s" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="psi_ref_d1" valueReference="14" description="desired psi, derivative 1" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+      <Real unit="rad/s" displayUnit="deg/s" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="phi_ref_d2" valueReference="15" description="desired phi, derivative 2" causality="input" variability="continuous">
-      <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
+      <Real unit="rad/s2" displayUnit="deg/s2" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="theta_ref_d2" valueReference="16" description="desired theta, derivative 2" causality="input" variability="continuous">
-      <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
+      <Real unit="rad/s2" displayUnit="deg/s2" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="psi_ref_d2" valueReference="17" description="desired psi, derivative 2" causality="input" variability="continuous">
-      <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
+      <Real unit="rad/s2" displayUnit="deg/s2" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="phi_ref_d3" valueReference="18" description="desired phi, derivative 3" causality="input" variability="continuous">
-      <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
+      <Real unit="rad/s3" displayUnit="deg/s3" min="-1000000000000.0" max="1000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="theta_ref_d3" valueReference="19" description="desired theta, derivative 3" causality="input" variability="continuous">
-      <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
+      <Real unit="rad/s3" displayUnit="deg/s3" min="-1000000000000.0" max="1000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="psi_ref_d3" valueReference="20" description="desired psi, derivative 3" causality="input" variability="continuous">
-      <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
+      <Real unit="rad/s3" displayUnit="deg/s3" min="-1000000000000.0" max="1000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="u_x" valueReference="21" description="torque command about x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="QuadrotorAttitudePlant" guid="{ccf2dcb9-f1ed-5ca4-8460-4621ef4d3ad6}" description="Quadrotor attitude dynamics: ZYX Euler kinematics, rigid body with gyroscopic coupling, first-order-plus-time-delay actuator per axis" version="0.1.0" generationTool="fmi2-export (Rust)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="QuadrotorAttitudePlant" guid="{7423ce82-215f-56c4-9d19-2754b6eef04a}" description="Quadrotor attitude dynamics: ZYX Euler kinematics, rigid body with gyroscopic coupling, first-order-plus-time-delay actuator per axis" version="0.1.0" generationTool="fmi2-export (Rust)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="quadrotor_attitude_plant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N.m">
@@ -43,22 +43,22 @@
   <DefaultExperiment startTime="0.0" stopTime="50.0" stepSize="0.001"/>
   <ModelVariables>
     <ScalarVariable name="u_x" valueReference="0" description="commanded torque about body x" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0"/>
+      <Real unit="N.m" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="u_y" valueReference="1" description="commanded torque about body y" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0"/>
+      <Real unit="N.m" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="u_z" valueReference="2" description="commanded torque about body z" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0"/>
+      <Real unit="N.m" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="d_tau_x" valueReference="3" description="external disturbance torque about body x" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0"/>
+      <Real unit="N.m" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="d_tau_y" valueReference="4" description="external disturbance torque about body y" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0"/>
+      <Real unit="N.m" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="d_tau_z" valueReference="5" description="external disturbance torque about body z" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0"/>
+      <Real unit="N.m" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="phi" valueReference="6" description="Euler angle phi (ZYX)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>

@@ -355,9 +355,10 @@ impl<M: Fmi2Model> Instance<M> {
                     time: self.state.time,
                     inputs_set: self.state.inputs_set,
                 };
-                if let Err(e) = m.calculate_outputs(self.vars, &mut self.state.values, point) {
-                    return Err(self.fail(format!("{function}: {e}")));
-                }
+                // A model that cannot compute its outputs from these inputs says why; the
+                // instance stays as it is, so a master may set other inputs and read again.
+                m.calculate_outputs(self.vars, &mut self.state.values, point)
+                    .map_err(|e| Failure::error(format!("{function}: {e}")))?;
                 self.state.outputs_stale = false;
             }
         }
@@ -399,7 +400,13 @@ impl<M: Fmi2Model> Instance<M> {
         mut out: impl FnMut(usize, f64),
     ) -> CallResult {
         self.check_vrs(function, vrs, access)?;
-        self.refresh_outputs(function)?;
+        // Inputs and parameters are read as set; only outputs need the model.
+        if vrs
+            .iter()
+            .any(|&vr| self.table.variables[vr as usize].causality == Causality::Output)
+        {
+            self.refresh_outputs(function)?;
+        }
         if let Some(&vr) = vrs
             .iter()
             .find(|&&vr| !self.state.values.0[vr as usize].is_finite())

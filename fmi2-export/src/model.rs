@@ -130,8 +130,9 @@ pub trait Fmi2Model: Clone + Send + Serialize + DeserializeOwned + 'static {
 
     /// Writes the outputs for the current point into `values`, from the model's state and the
     /// current inputs. Called lazily before outputs are read; must not change what a later
-    /// `do_step` computes (a read is not an event). An error makes the read fail with
-    /// `fmi2Error` and the message.
+    /// `do_step` computes (a read is not an event). An error (outputs that cannot be computed
+    /// from these inputs) makes the read fail with `fmi2Error` and the message; the instance
+    /// stays usable.
     fn calculate_outputs(
         &mut self,
         vars: &Self::Vars,

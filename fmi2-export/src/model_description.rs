@@ -462,11 +462,11 @@ mod tests {
     #[test]
     fn guid_follows_the_interface() {
         let mut b = TableBuilder::new();
-        b.real_input("u", "N.m", 0.0, "");
+        b.real_input("u", "N.m", 0.0, 1e6, "");
         b.real_output("y", "rad", Dependencies::AllInputs, "");
         let t1 = b.finish();
         let mut b = TableBuilder::new();
-        b.real_input("u", "N.m", 0.0, "");
+        b.real_input("u", "N.m", 0.0, 1e6, "");
         b.real_output("y", "rad/s", Dependencies::AllInputs, "");
         let t2 = b.finish();
         let g1 = guid(&info(), &t1).unwrap();

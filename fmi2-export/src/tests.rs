@@ -90,7 +90,7 @@ impl Fmi2Model for Integrator {
         }
     }
     fn declare(t: &mut TableBuilder) -> V {
-        let u = t.real_input("u", "N.m", 0.0, "");
+        let u = t.real_input("u", "N.m", 0.0, 1e6, "");
         let x = t.real_output("x", "rad", Dependencies::None, "");
         let k = t.real_parameter("k", "1/s", 1.0, ParamBounds::Range(0.5, 1e3), "");
         t.enum_parameter("choice", &CHOICE, "");
@@ -501,6 +501,9 @@ fn sets_are_checked_and_all_or_nothing() {
         "u was not written either"
     );
     assert_eq!(h.set_real(VR_U, f64::NAN), ERROR);
+    // Inputs have declared limits too: a finite but absurd value is refused by name.
+    assert_eq!(h.set_real(VR_U, 1e308), ERROR);
+    assert!(h.last_log().contains("u = 1e308"), "{:?}", h.logs());
     assert_eq!(h.set_real(VR_X, 1.0), ERROR, "output");
     assert_eq!(h.set_real(VR_CHOICE, 1.0), ERROR, "enum via Real");
     assert_eq!(h.set_integer(VR_CHOICE, 3), ERROR, "no item 3");

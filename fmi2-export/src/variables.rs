@@ -323,7 +323,22 @@ impl TableBuilder {
     }
 
     /// A continuous Real input with a start value.
-    pub fn real_input(&mut self, name: &str, unit: &'static str, start: f64, desc: &str) -> Vr {
+    ///
+    /// `limit` bounds its magnitude (`-limit <= value <= limit`, declared as `min`/`max`): wide
+    /// enough for any physical signal, narrow enough that every accepted value keeps the model's
+    /// outputs finite, so a set that succeeds never leaves the model unable to answer.
+    pub fn real_input(
+        &mut self,
+        name: &str,
+        unit: &'static str,
+        start: f64,
+        limit: f64,
+        desc: &str,
+    ) -> Vr {
+        assert!(
+            limit > 0.0 && start.abs() <= limit,
+            "input {name}: start {start} outside +-{limit}"
+        );
         self.push(Variable {
             name: name.into(),
             description: desc.into(),
@@ -332,8 +347,8 @@ impl TableBuilder {
             initial: None,
             ty: VarType::Real {
                 unit: unit_opt(unit),
-                min: None,
-                max: None,
+                min: Some(-limit),
+                max: Some(limit),
                 start: Some(start),
             },
             dependencies: Dependencies::None,
@@ -511,7 +526,7 @@ mod tests {
         let mut b = TableBuilder::new();
         let k = b.real_parameter("k1", "1/s", 2.0, ParamBounds::Range(1e-3, 1e3), "");
         let m = b.enum_parameter("mode", &MODE, "");
-        let u = b.real_input("u", "N.m", 0.0, "");
+        let u = b.real_input("u", "N.m", 0.0, 1e6, "");
         let t = b.finish();
         assert_eq!((k, m, u), (0, 1, 2));
         assert_eq!(t.vr_of("mode"), Some(1));
@@ -539,7 +554,7 @@ mod tests {
     #[should_panic(expected = "declared twice")]
     fn duplicate_names_are_refused() {
         let mut b = TableBuilder::new();
-        b.real_input("u", "N.m", 0.0, "");
-        b.real_input("u", "N.m", 0.0, "");
+        b.real_input("u", "N.m", 0.0, 1e6, "");
+        b.real_input("u", "N.m", 0.0, 1e6, "");
     }
 }

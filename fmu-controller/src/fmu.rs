@@ -68,6 +68,17 @@ pub static DISCRETIZATION: EnumType = EnumType {
 };
 
 const AXES: [&str; 3] = ["roll", "pitch", "yaw"];
+
+/// Magnitude limits of the inputs, wide enough for any flight (an unwrapped yaw of 1e6 rad is
+/// 160 000 turns; the reference FMU's own extremes are below 20 rad, 4e3 rad/s, 3e6 rad/s2 and
+/// 2e9 rad/s3) and narrow enough that with every accepted gain the command and the estimates
+/// stay finite: a set that succeeds never leaves the law unable to answer. Angles and the
+/// reference by derivative order (rad, rad/s, rad/s2, rad/s3).
+const INPUT_LIMITS: [f64; 4] = [1e6, 1e6, 1e9, 1e12];
+/// rad/s.
+const RATE_LIMIT: f64 = 1e4;
+/// N.m.
+const TORQUE_LIMIT: f64 = 1e6;
 const XYZ: [&str; 3] = ["x", "y", "z"];
 const ANGLES: [&str; 3] = ["phi", "theta", "psi"];
 
@@ -343,6 +354,7 @@ impl Fmi2Model for ControllerFmu {
                 ANGLES[i],
                 "rad",
                 0.0,
+                INPUT_LIMITS[0],
                 &format!("measured Euler angle {}", ANGLES[i]),
             )
         });
@@ -351,6 +363,7 @@ impl Fmi2Model for ControllerFmu {
                 &format!("omega_{}", XYZ[i]),
                 "rad/s",
                 0.0,
+                RATE_LIMIT,
                 &format!("measured body rate about {}", XYZ[i]),
             )
         });
@@ -359,6 +372,7 @@ impl Fmi2Model for ControllerFmu {
                 &format!("tau_{}", XYZ[i]),
                 "N.m",
                 0.0,
+                TORQUE_LIMIT,
                 &format!(
                     "measured actuator torque about {} (ignored with the virtual sensor)",
                     XYZ[i]
@@ -379,6 +393,7 @@ impl Fmi2Model for ControllerFmu {
                     &name,
                     unit,
                     0.0,
+                    INPUT_LIMITS[k],
                     &format!("desired {angle}, derivative {k}"),
                 );
             }

@@ -13,6 +13,11 @@ use crate::physics::{
 
 const AXES: [&str; 3] = ["x", "y", "z"];
 
+/// |u|, |d_tau| <= 1e6 N.m: a thousand times the torque of the largest multirotors, and small
+/// enough that with every accepted inertia the body acceleration and the truth derivatives
+/// stay finite.
+const INPUT_TORQUE_LIMIT: f64 = 1e6;
+
 /// Handles of the plant's variables, per axis x, y, z.
 pub struct Vars {
     u: [Vr; 3],
@@ -114,6 +119,7 @@ impl Fmi2Model for PlantFmu {
                 &format!("u_{}", AXES[i]),
                 "N.m",
                 0.0,
+                INPUT_TORQUE_LIMIT,
                 &format!("commanded torque about body {}", AXES[i]),
             )
         });
@@ -122,6 +128,7 @@ impl Fmi2Model for PlantFmu {
                 &format!("d_tau_{}", AXES[i]),
                 "N.m",
                 0.0,
+                INPUT_TORQUE_LIMIT,
                 &format!("external disturbance torque about body {}", AXES[i]),
             )
         });
@@ -383,6 +390,9 @@ mod tests {
             else {
                 continue;
             };
+            if var.causality != fmi2_export::variables::Causality::Parameter {
+                continue;
+            }
             reals += 1;
             for (value, inside) in [
                 (min, true),

@@ -255,11 +255,19 @@ class Sequence:
         ] + ([("(void*)0x10", 0x10, None), ("(void*)0x1000", 0x1000, None)] if self.wild else []))  # fmt: skip
 
     def forge(self, slot: Slot):
-        """A copy of the first 512 bytes of a live instance in a Python buffer: the magic
-        number is right, the memory is not the instance."""
-        buf = C.create_string_buffer(C.string_at(slot.h, 512), 512)
-        self.forged.append(buf)
-        return f"forged copy of {slot.label}", C.addressof(buf), None
+        """A handle forged from a live one: a bit changed, a later generation of its slot, its
+        low 48 bits, or a Python buffer holding its bytes. Handles are opaque numbers, so none
+        of these may be taken for the instance or read through."""
+        h = slot.h
+        holder = C.create_string_buffer(h.to_bytes(8, "little"), 64)
+        self.forged.append(holder)
+        label, value = self.rng.choice([
+            ("with one bit changed", h ^ (1 << self.rng.randrange(64))),
+            ("of a later generation", (h + (2 << 20)) & (2**64 - 1)),
+            ("as a 48-bit address", h & (2**48 - 1)),
+            ("in a Python buffer", C.addressof(holder)),
+        ])  # fmt: skip
+        return f"forged handle of {slot.label} {label}", value, None
 
     def pick_state(self):
         """An fmi2FMUstate argument: (label, value, StateSlot or None)."""
