@@ -1,12 +1,14 @@
 //! `cargo xtask dist`: builds every FMU crate of the workspace in release mode and writes
 //! `target/fmu/<ModelName>.fmu` for each, then the system file `target/fmu/QuadrotorAttitudeLoop.ssp`
-//! (ssp.rs).
+//! (ssp.rs), then the C library `hosmdo-capi`: `target/include/hosmdo_capi.h` and the archive
+//! `target/dist/hosmdo-capi-*.zip` (capi.rs).
 //!
 //! An FMU crate is any workspace package with `[package.metadata.fmu] model-name = "..."`;
 //! its model description is `modelDescription/<ModelName>.xml` (generated from the crate's
 //! variable table and checked by the crate's own test), its documentation fragment
 //! `<crate>/doc/equations.html`. A new FMU crate needs nothing here.
 
+mod capi;
 mod docs;
 mod md;
 mod ssp;
@@ -126,6 +128,8 @@ fn dist() -> Result<(), String> {
     let packaged: Vec<&str> = crates.iter().map(|c| c.model_name.as_str()).collect();
     let ssp = ssp::write(&meta.workspace_root, &out_dir, &packaged)?;
     println!("wrote {}", ssp.display());
+    let capi = capi::dist(&meta)?;
+    println!("wrote {}", capi.display());
     Ok(())
 }
 
