@@ -374,7 +374,9 @@ impl HosmdoParams {
         };
         match p.validate() {
             Ok(()) => Ok(p),
-            Err(ControlError::InvalidParameter { name, .. }) => Err(fields::c_field(name)),
+            Err(
+                ControlError::InvalidParameter { name, .. } | ControlError::OutOfRange { name, .. },
+            ) => Err(fields::c_field(name)),
             Err(_) => Err(c"params"),
         }
     }
@@ -432,7 +434,10 @@ impl HosmdoOutputs {
 /// The status a core error maps to.
 pub(crate) fn status_of(e: ControlError) -> HosmdoStatus {
     match e {
-        ControlError::InvalidParameter { .. } => HOSMDO_ERR_INVALID_PARAMETER,
+        ControlError::InvalidParameter { .. } | ControlError::OutOfRange { .. } => {
+            HOSMDO_ERR_INVALID_PARAMETER
+        }
+        ControlError::CorruptState { .. } => HOSMDO_ERR_SAVED_STATE,
         ControlError::NonFiniteInput { .. } => HOSMDO_ERR_NON_FINITE_INPUT,
         ControlError::InvalidStepSize => HOSMDO_ERR_INVALID_STEP,
         ControlError::NonFiniteResult { .. } => HOSMDO_ERR_NON_FINITE_RESULT,
