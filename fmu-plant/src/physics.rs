@@ -1,5 +1,5 @@
 //! The quadrotor attitude plant, FMI-free: ZYX Euler kinematics, rigid-body rotation with a
-//! diagonal inertia, and a first-order-plus-time-delay actuator per axis (equations.md, "Plant").
+//! diagonal inertia, and a first-order-plus-time-delay actuator per axis (docs/equations.md, "Plant").
 //!
 //! State `x = [phi, theta, psi, wx, wy, wz, tau_x, tau_y, tau_z]` (rad, rad/s, N m). Time is
 //! integer ticks of 1 ns so that every delay breakpoint `t_k + t_d` is hit exactly; seconds are
@@ -385,7 +385,7 @@ impl fmt::Display for PlantError {
 
 impl std::error::Error for PlantError {}
 
-/// The true lumped disturbances of equations.md per axis (x, y, z) and their derivatives along
+/// The true lumped disturbances of docs/equations.md per axis (x, y, z) and their derivatives along
 /// the plant's vector field, at one instant.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Truth {
@@ -1246,7 +1246,7 @@ mod tests {
 
     #[test]
     fn delay_capacity_matches_the_interface_count_and_overflow_names_it() {
-        // 1 us steps and t_d = 40 ms need exactly t_d / 1 us + 1 = 40001 entries (interface.md).
+        // 1 us steps and t_d = 40 ms need exactly t_d / 1 us + 1 = 40001 entries (docs/interface.md).
         let us = 1_000;
         let p = PlantParams::default();
         let mut ok = QuadrotorPlant::new(p.clone(), 0).unwrap();

@@ -1,4 +1,4 @@
-//! The control laws of one channel (equations.md): the proposed law (Eq. 30, corrected) and
+//! The control laws of one channel (docs/equations.md): the proposed law (Eq. 30, corrected) and
 //! the reduced law (Eq. 41). Pure arithmetic: the caller checks finiteness.
 //!
 //! Channel form (Eq. 12): `x1' = x2 + f1`, `J x2' = x3 + f2`, `T_a x3' = -x3 + u + f3`.
@@ -73,7 +73,7 @@ pub struct LawOutput {
     pub e3: f64,
 }
 
-/// The proposed law (Eq. 30 as corrected in equations.md). With exact disturbances the
+/// The proposed law (Eq. 30 as corrected in docs/equations.md). With exact disturbances the
 /// error dynamics are `e' = A1 e`, A1 upper triangular with diagonal (-k1, -k2, -k3 - 1/T_a).
 ///
 /// `inertia` J (kg m^2), `time_constant` T_a (s).

@@ -6,7 +6,7 @@
 //! `Copy` (the virtual sensor's delay line is a buffer the caller owns), and with the
 //! `serde` feature every state and parameter struct serializes bit-exactly.
 //!
-//! The equations are `spec/equations.md` (the paper's misprints corrected): observers in
+//! The equations are `docs/equations.md` (the paper's misprints corrected): observers in
 //! [`observer`], laws in [`laws`], the actuator model in [`virtual_sensor`], and the
 //! 3-channel controller with its evaluate / commit / advance timing in [`controller`].
 #![no_std]

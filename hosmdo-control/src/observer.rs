@@ -1,5 +1,5 @@
 //! The high-order sliding-mode disturbance observer (HOSMDO, paper Eq. 25), one generic
-//! implementation for any order n = `N`, with the three discretizations of equations.md.
+//! implementation for any order n = `N`, with the three discretizations of docs/equations.md.
 //!
 //! The plant seen by an observer is `eps x_dot = g + f(t)`: `x` is measured, `g` known, `f`
 //! unknown with a bounded n-th derivative. With `z0 = eps x` and `sigma = z0_hat - z0`:
@@ -17,7 +17,7 @@
 
 use crate::error::ControlError;
 
-/// How the observers are discretized (equations.md, "three schemes").
+/// How the observers are discretized (docs/equations.md, "Discretizing the observers").
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Discretization {
@@ -201,7 +201,7 @@ impl<const N: usize> HosmdoObserver<N> {
     /// `mean = (1 - e^(-hD)) / (hD) f` gives `f^(j) = h^-j (hD)^(j+1) / nabla * mean`
     /// with `hD = -ln(1 - nabla)`, i.e. f^(j) = sum_d a_(j,d) h^d z(j+1+d) where a_(j,.) are
     /// the series coefficients of M(x)^(j+1), M(x) = sum_k x^k / (k+1), truncated at the
-    /// states available. For n = 3 that is equations.md's
+    /// states available. For n = 3 that is docs/equations.md's
     /// `f = z1 + h/2 z2 + h^2/3 z3, f' = z2 + h z3, f'' = z3`; for n = 2 `f = z1 + h/2 z2,
     /// f' = z2`. With no lag (`lag_step = 0`) the estimates are the raw states.
     pub fn estimates(&self) -> [f64; N] {
@@ -268,7 +268,7 @@ impl<const N: usize> HosmdoObserver<N> {
     /// Backward-Euler absorption of the sample `measurement` taken `h` s (> 0) after the last
     /// one; `known_input_mean` is G, the mean of g over that interval (trapezoid).
     ///
-    /// equations.md: `P - y = sigma - (y_k - y_(k-1)) + h G + h z1 + .. + h^n zn`; in the
+    /// docs/equations.md: `P - y = sigma - (y_k - y_(k-1)) + h G + h z1 + .. + h^n zn`; in the
     /// band `|b| <= b_n h^(n+1)` the step ends in exact sliding, otherwise the unique root
     /// s > 0 of `s^(n+1) + b_0 h s^n + .. + b_(n-1) h^n s = |b| - b_n h^(n+1)` gives
     /// `sigma = sign(b) s^(n+1)`.

@@ -1,4 +1,4 @@
-"""An independent SciPy model of QuadrotorAttitudePlant, written from equations.md ("Plant"),
+"""An independent SciPy model of QuadrotorAttitudePlant, written from docs/equations.md ("Plant"),
 not from the Rust code: ZYX Euler kinematics, J w' = -w x (J w) + tau + d, and the FOPTD
 actuator T_a tau' = -tau + u(t - t_d), all nine states integrated by `solve_ivp`.
 
@@ -45,7 +45,7 @@ class PlantParameters:
 
 
 def euler_rates(phi: float, theta: float, w) -> tuple[float, float, float]:
-    """ZYX (psi-theta-phi) kinematics, equations.md, with cos(phi) in the theta row."""
+    """ZYX (psi-theta-phi) kinematics, docs/equations.md, with cos(phi) in the theta row."""
     wx, wy, wz = w
     sphi, cphi = math.sin(phi), math.cos(phi)
     ttheta, ctheta = math.tan(theta), math.cos(theta)
@@ -68,7 +68,7 @@ def vector_field(x, J, T_a, u_delayed, d):
 
 
 def lumped_truth(x, J, u_delayed, u_now, d):
-    """f1 = Theta_dot - w, f2 = -w x (J w) + d, f3 = u(t - t_d) - u(t) (equations.md)."""
+    """f1 = Theta_dot - w, f2 = -w x (J w) + d, f3 = u(t - t_d) - u(t) (docs/equations.md)."""
     w = np.asarray(x[3:6])
     f1 = np.array(euler_rates(x[0], x[1], w)) - w
     f2 = -np.cross(w, J * w) + d
@@ -153,7 +153,7 @@ def delayed_samples(params: PlantParameters, ticks: list[int], u: np.ndarray) ->
 
 
 def _f1_f2(x, J, d):
-    """f1, f2 of equations.md for a real or complex state (numpy functions only)."""
+    """f1, f2 of docs/equations.md for a real or complex state (numpy functions only)."""
     phi, theta = x[0], x[1]
     w = x[3:6]
     wx, wy, wz = w

@@ -2,14 +2,14 @@
 
 Most figures come from full 50 s runs of the paper's scenario (Section 5) with scripts/cosim.py,
 each configuration run once per module and cached. Tests 8 and 10 drive the FMUs directly with
-`fmpy.fmi2.FMU2Slave` to check the controller's FMU-level timing (equations.md, "When a sample
+`fmpy.fmi2.FMU2Slave` to check the controller's FMU-level timing (docs/equations.md, "When a sample
 is new").
 
 The FMUs are copied from target/fmu once, at the start of the module, so that a concurrent
 `cargo xtask dist` cannot mix versions within one run. Run with `-s` to see every figure (they
 are also recorded with record_property).
 
-Metric (equations.md): RMS of the tracking error x1d(t_k) - x1(t_k) over 40..50 s, in degrees,
+Metric (docs/equations.md): RMS of the tracking error x1d(t_k) - x1(t_k) over 40..50 s, in degrees,
 per channel roll / pitch / yaw.
 """
 
@@ -217,7 +217,7 @@ def test_f1_error_at_trapezoid_floor(run, record_property):
 
 def test_observer_derivatives(run, record_property):
     """f1' asserted loosely (measured ~1.4% in pitch, ~3e-6 elsewhere); f1'', f2', f3 recorded only.
-    f3 is not tracked with the paper's gains (equations.md)."""
+    f3 is not tracked with the paper's gains (docs/equations.md)."""
     r = run("implicit_1ms")
     assert r.diverged_at is None, f"implicit 1 ms diverged at {r.diverged_at} s"
     rel = {}
@@ -273,7 +273,7 @@ def test_reduced_stable_at_default_lag(fmu_dir, record_property):
 
 
 def test_reduced_diverges_beyond_delay_aware_margin_proposed_does_not(fmu_dir, record_property):
-    """equations.md: with t_d = 40 ms the reduced loop is lost from T_a ~ 0.35 s (below the Routh
+    """docs/equations.md: with t_d = 40 ms the reduced loop is lost from T_a ~ 0.35 s (below the Routh
     bound 0.625 s), while the proposed controller stays accurate up to at least T_a = 0.7 s."""
     red = cosim.run_closed_loop(1e-3, SHORT, controller={"mode": cosim.MODES["reduced"], "T_a": 0.5}, plant={"T_a": 0.5})
     pro = cosim.run_closed_loop(1e-3, SHORT, controller={"T_a": 0.7}, plant={"T_a": 0.7})

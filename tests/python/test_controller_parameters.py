@@ -1,5 +1,5 @@
 """The controller's parameter contract: values outside a parameter's meaning are refused with
-fmi2Error and a message naming the parameter (interface.md)."""
+fmi2Error and a message naming the parameter (docs/interface.md)."""
 import ctypes
 import pathlib
 import shutil

@@ -1,4 +1,4 @@
-"""The controller's sampling rules at the FMU boundary (equations.md, "When a sample is new")."""
+"""The controller's sampling rules at the FMU boundary (docs/equations.md, "When a sample is committed")."""
 import math
 import pathlib
 import shutil

@@ -3,7 +3,7 @@
 Each test instantiates the packaged FMU with `fmpy.fmi2.FMU2Slave` (instantiate,
 setupExperiment, enter/exitInitializationMode), sets the inputs at every communication point,
 calls doStep and reads the outputs, and checks the result against an independent model
-(plant_reference.py: SciPy, written from equations.md) or against closed forms.
+(plant_reference.py: SciPy, written from docs/equations.md) or against closed forms.
 
 Self-contained: it needs only target/fmu/QuadrotorAttitudePlant.fmu (`cargo xtask dist`).
 Run with `-s` to see the achieved errors (they are also recorded with record_property).

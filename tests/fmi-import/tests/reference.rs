@@ -1,5 +1,5 @@
 //! AttitudeReference through the `fmi` crate: the paper's profile (Section 5 of
-//! equations.md), the `profile` Enumeration's refusal of a non-item, and the custom profile.
+//! docs/equations.md), the `profile` Enumeration's refusal of a non-item, and the custom profile.
 
 mod common;
 
