@@ -5,8 +5,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 # libclang-dev: fmi-sys runs bindgen. valgrind: the C master's hostile calls run under it.
+# g++: the C library's header is compiled as C++ too.
 missing=""
-for pkg in libclang-dev valgrind; do
+for pkg in libclang-dev valgrind g++; do
     dpkg -s "$pkg" >/dev/null 2>&1 || missing="$missing $pkg"
 done
 if [ -n "$missing" ]; then

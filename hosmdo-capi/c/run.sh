@@ -29,6 +29,12 @@ echo "-- C bad-call tests, address and undefined-behaviour sanitizers"
 "$OUT/test_capi_san"
 LD_LIBRARY_PATH=target/release "$OUT/test_capi_so" | tail -1
 
+echo "-- the header as C++ (extern \"C\")"
+printf '#include "hosmdo_capi.h"\nint main() { return hosmdo_state_size() > 0 ? 0 : 1; }\n' |
+    "${CXX:-g++}" -std=c++11 -Wall -Wextra -Werror -pedantic -I target/include -x c++ - -x none \
+        target/release/libhosmdo_capi.a -lm -lpthread -ldl -o "$OUT/cxx_header"
+"$OUT/cxx_header"
+
 echo "-- C example: the paper's scenario at 1 ms (sanitized build for implicit only)"
 "$OUT/paper_scenario_san" implicit > /dev/null
 "$OUT/paper_scenario" | tee "$OUT/table2.txt"
