@@ -690,6 +690,19 @@ unsafe fn snapshot<'a, M: Fmi2Model>(s: fmi2FMUstate) -> Option<&'a mut Snapshot
     handles::resolve(snapshots::<M>(), s).map(|p| &mut *(p as *mut Snapshot<M>))
 }
 
+/// As [`snapshot`], or the error that names the entry point.
+unsafe fn live_snapshot<'a, M: Fmi2Model>(
+    s: fmi2FMUstate,
+    e: &Entry,
+) -> Result<&'a mut Snapshot<M>, Failure> {
+    snapshot::<M>(s).ok_or_else(|| {
+        Failure::error(format!(
+            "{}: FMUstate is NULL, freed, or not a state of this FMU",
+            e.name
+        ))
+    })
+}
+
 /// Registers a new snapshot made by `inst` and returns its handle.
 unsafe fn adopt<M: Fmi2Model>(
     inst: &mut Instance<M>,
@@ -747,12 +760,7 @@ pub unsafe fn get_fmu_state<M: Fmi2Model>(c: fmi2Component, s: *mut fmi2FMUstate
 pub unsafe fn set_fmu_state<M: Fmi2Model>(c: fmi2Component, s: fmi2FMUstate) -> fmi2Status {
     let e = &entry::SET_FMU_STATE;
     call::<M>(c, e, |inst| {
-        let snap = snapshot::<M>(s).ok_or_else(|| {
-            Failure::error(format!(
-                "{}: FMUstate is NULL, freed, or not a state of this FMU",
-                e.name
-            ))
-        })?;
+        let snap = live_snapshot::<M>(s, e)?;
         inst.restore(&snap.state)
     })
 }
@@ -796,12 +804,7 @@ pub unsafe fn serialized_fmu_state_size<M: Fmi2Model>(
 ) -> fmi2Status {
     let e = &entry::SERIALIZED_FMU_STATE_SIZE;
     call::<M>(c, e, |inst| {
-        let snap = snapshot::<M>(s).ok_or_else(|| {
-            Failure::error(format!(
-                "{}: FMUstate is NULL, freed, or not a state of this FMU",
-                e.name
-            ))
-        })?;
+        let snap = live_snapshot::<M>(s, e)?;
         if size.is_null() {
             return Err(Failure::error(format!("{}: size is NULL", e.name)));
         }
@@ -822,12 +825,7 @@ pub unsafe fn serialize_fmu_state<M: Fmi2Model>(
 ) -> fmi2Status {
     let e = &entry::SERIALIZE_FMU_STATE;
     call::<M>(c, e, |inst| {
-        let snap = snapshot::<M>(s).ok_or_else(|| {
-            Failure::error(format!(
-                "{}: FMUstate is NULL, freed, or not a state of this FMU",
-                e.name
-            ))
-        })?;
+        let snap = live_snapshot::<M>(s, e)?;
         let out = out_slice(bytes as *mut u8, size)
             .ok_or_else(|| Failure::error(format!("{}: serializedState is NULL", e.name)))?;
         state::serialize_into(&snap.state, inst.guid, out)

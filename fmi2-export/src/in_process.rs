@@ -132,3 +132,34 @@ impl<M: Fmi2Model> Drop for InProcess<M> {
         }
     }
 }
+
+/// A global allocator that counts the allocations of each thread, for tests that check a path
+/// allocates nothing (other test threads allocate as they please):
+/// `#[global_allocator] static GLOBAL: CountingAllocator = CountingAllocator;`, then compare
+/// [`allocations`] before and after.
+pub struct CountingAllocator;
+
+thread_local! {
+    static ALLOCATIONS: std::cell::Cell<u64> = const { std::cell::Cell::new(0) };
+}
+
+/// Allocations (and reallocations) this thread made through [`CountingAllocator`].
+pub fn allocations() -> u64 {
+    ALLOCATIONS.with(|n| n.get())
+}
+
+// SAFETY: forwards to the system allocator; the thread-local counter neither allocates nor
+// panics (const-initialized, no destructor).
+unsafe impl std::alloc::GlobalAlloc for CountingAllocator {
+    unsafe fn alloc(&self, layout: std::alloc::Layout) -> *mut u8 {
+        ALLOCATIONS.with(|n| n.set(n.get() + 1));
+        std::alloc::System.alloc(layout)
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: std::alloc::Layout) {
+        std::alloc::System.dealloc(ptr, layout)
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: std::alloc::Layout, new_size: usize) -> *mut u8 {
+        ALLOCATIONS.with(|n| n.set(n.get() + 1));
+        std::alloc::System.realloc(ptr, layout, new_size)
+    }
+}

@@ -2,41 +2,13 @@
 //! controller of the same `delay_capacity` that must not allocate (the virtual sensor's ring is
 //! 1.28 MB by default).
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
+use fmi2_export::in_process::{allocations, CountingAllocator};
 
 use fmi2_export::{Fmi2Model, Point, Step, TableBuilder, Time, Values};
 use fmu_controller::fmu::ControllerFmu;
 
-thread_local! {
-    /// Allocations made by this thread (other test threads allocate as they please).
-    static ALLOCATIONS: Cell<u64> = const { Cell::new(0) };
-}
-
-struct Counting;
-
-// SAFETY: forwards to the system allocator; the thread-local counter neither allocates nor
-// panics (const-initialized, no destructor).
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.with(|n| n.set(n.get() + 1));
-        System.alloc(layout)
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        System.dealloc(ptr, layout)
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCATIONS.with(|n| n.set(n.get() + 1));
-        System.realloc(ptr, layout, new_size)
-    }
-}
-
 #[global_allocator]
-static GLOBAL: Counting = Counting;
-
-fn allocations() -> u64 {
-    ALLOCATIONS.with(|n| n.get())
-}
+static GLOBAL: CountingAllocator = CountingAllocator;
 
 #[test]
 fn clone_from_a_snapshot_allocates_nothing_and_continues_bit_identically() {
