@@ -12,6 +12,12 @@ orders are offered, because real masters differ:
   u computed from the samples of t_(k-1): one step of delay on the controller -> plant link.
 
 Errors are sampled at the same communication point: e(t_k) = x1d(t_k) - x1(t_k).
+
+Any plant that keeps docs/plant-contract.md runs in the place of ours (``plant_fmu=PATH``, or
+``--plant PATH`` on the command line). Its truth outputs are optional: those it lacks are NaN in
+the result and listed in ``Result.meta["missing_truth"]``.
+
+    .venv/bin/python scripts/cosim.py [--plant PATH] [--step 1e-3] [--stop 50] [--order gauss-seidel]
 """
 from __future__ import annotations
 
@@ -25,6 +31,9 @@ from dataclasses import dataclass, field
 import numpy as np
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import plant_contract  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 FMU_DIR = ROOT / "target" / "fmu"
@@ -69,12 +78,22 @@ def fmu_path(name: str) -> pathlib.Path:
 class Component:
     """One FMU instance with pre-built ctypes arrays for the signals read or written each step."""
 
-    def __init__(self, name: str, instance: str, params: dict[str, float | int], start: float, stop: float):
-        path = fmu_path(name)
+    def __init__(self, path: pathlib.Path, instance: str, params: dict[str, float | int], start: float,
+                 stop: float, required: list[str] | None = None):
+        if not path.is_file():
+            raise SystemExit(f"{path}: no such FMU")
+        self.path, self.instance = path, instance
         self.md = read_model_description(str(path))
-        self.unzipdir = extract(str(path))
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
         self.types = {v.name: v.type for v in self.md.modelVariables}
+        if required:
+            plant_contract.require(plant_contract.ModelDescription.of_fmu(path), path, required)
+        # Every binding is checked before anything is instantiated: a typo stops the run here.
+        unknown = [n for n in params if n not in self.vr]
+        if unknown:
+            raise SystemExit(f"{instance} ({path}) has no variable {', '.join(map(repr, unknown))}, "
+                             f"which the run binds")
+        self.unzipdir = extract(str(path))
         self.fmu = FMU2Slave(
             guid=self.md.guid,
             unzipDirectory=self.unzipdir,
@@ -86,15 +105,20 @@ class Component:
         self.set_parameters(params)
         self.fmu.enterInitializationMode()
         self.fmu.exitInitializationMode()
+        #: What every binding holds after initialization, read back from the FMU.
+        self.read_back = {name: self.get(name) for name in params}
 
     def set_parameters(self, params: dict[str, float | int]) -> None:
         for name, value in params.items():
-            if name not in self.vr:
-                raise KeyError(f"{self.md.modelName} has no variable {name!r}")
             if self.types[name] in ("Integer", "Enumeration"):
                 self.fmu.setInteger([self.vr[name]], [int(value)])
             else:
                 self.fmu.setReal([self.vr[name]], [float(value)])
+
+    def get(self, name: str) -> float | int:
+        if self.types[name] in ("Integer", "Enumeration"):
+            return self.fmu.getInteger([self.vr[name]])[0]
+        return self.fmu.getReal([self.vr[name]])[0]
 
     def reader(self, names: list[str]):
         vrs = (ctypes.c_uint * len(names))(*[self.vr[n] for n in names])
@@ -183,8 +207,12 @@ def run_closed_loop(
     seed: int = 1,
     divergence_deg: float = 90.0,
     progress: bool = False,
+    plant_fmu: pathlib.Path | str | None = None,
 ) -> Result:
     """Runs the coupled system from 0 to ``stop`` with communication step ``step``.
+
+    ``plant_fmu`` is the plant (default: ours, target/fmu/QuadrotorAttitudePlant.fmu); it must
+    keep docs/plant-contract.md. ``plant`` binds its parameters on top of the paper's disturbance.
 
     ``noise`` is the standard deviation of seeded Gaussian noise added to what the controller
     receives: angles ``noise`` rad, rates ``10 noise`` rad/s, torques ``noise`` N m.
@@ -196,14 +224,29 @@ def run_closed_loop(
     plant_params = dict(PAPER_DISTURBANCE)
     plant_params.update(plant or {})
     n_steps = int(round(stop / step))
-    ref = Component("AttitudeReference", "reference", reference or {}, 0.0, stop)
-    ctl = Component("HosmdoAttitudeController", "controller", controller or {}, 0.0, stop)
-    plt = Component("QuadrotorAttitudePlant", "plant", plant_params, 0.0, stop)
-    comps = (ref, ctl, plt)
+    plant_path = pathlib.Path(plant_fmu) if plant_fmu else fmu_path("QuadrotorAttitudePlant")
+    plt = Component(plant_path, "plant", plant_params, 0.0, stop, required=plant_contract.REQUIRED_INPUTS + MEASURED)
+    comps = [plt]
+    try:
+        comps.insert(0, Component(fmu_path("HosmdoAttitudeController"), "controller", controller or {}, 0.0, stop))
+        comps.insert(0, Component(fmu_path("AttitudeReference"), "reference", reference or {}, 0.0, stop))
+    except BaseException:
+        for c in comps:
+            c.close()
+        raise
+    ref, ctl, _ = comps
     try:
         read_ref = ref.reader(REF_SIGNALS)
         read_meas = plt.reader(MEASURED)
-        read_truth = plt.reader(TRUTH)
+        # The truth outputs are optional in the contract: read those the plant has.
+        truth_present = [n for n in TRUTH if n in plt.vr]
+        truth_cols = [TRUTH.index(n) for n in truth_present]
+        read_truth_present = plt.reader(truth_present) if truth_present else (lambda: np.empty(0))
+        truth_row = np.full(len(TRUTH), np.nan)
+
+        def read_truth() -> np.ndarray:
+            truth_row[truth_cols] = read_truth_present()
+            return truth_row
         write_ctl = ctl.writer(MEASURED + REF_SIGNALS)
         read_u = ctl.reader(COMMANDS)
         read_est = ctl.reader(ESTIMATES)
@@ -270,8 +313,37 @@ def run_closed_loop(
             wall_time=wall,
             diverged_at=diverged,
             meta={"step": step, "order": order, "noise": noise, "controller": dict(controller or {}),
-                  "plant": plant_params, "stop_reason": stop_reason},
+                  "plant": plant_params, "stop_reason": stop_reason, "plant_fmu": str(plant_path),
+                  "missing_truth": [n for n in TRUTH if n not in plt.vr],
+                  "read_back": {f"{c.instance}.{n}": v for c in comps for n, v in c.read_back.items()}},
         )
     finally:
         for c in comps:
             c.close()
+
+
+def main(argv: list[str] | None = None) -> int:
+    import argparse
+
+    ap = argparse.ArgumentParser(description="The paper's scenario in this FMPy master: Table 2 and the bindings.")
+    ap.add_argument("--plant", type=pathlib.Path, help="a plant FMU that keeps docs/plant-contract.md (default: ours)")
+    ap.add_argument("--step", type=float, default=1e-3)
+    ap.add_argument("--stop", type=float, default=50.0)
+    ap.add_argument("--order", choices=["gauss-seidel", "set-step-get"], default="gauss-seidel")
+    args = ap.parse_args(argv)
+    r = run_closed_loop(step=args.step, stop=args.stop, order=args.order, plant_fmu=args.plant)
+    print(f"plant: {r.meta['plant_fmu']}")
+    print("bound after initialization: " + ", ".join(f"{k} = {v:g}" for k, v in r.meta["read_back"].items()))
+    if r.meta["missing_truth"]:
+        print(f"the plant has no truth outputs {', '.join(r.meta['missing_truth'])}: observer errors are not computed")
+    if r.diverged_at is not None:
+        print(f"stopped early: {r.meta['stop_reason']}")
+        return 1
+    rms = r.rms_deg()
+    print(f"RMS tracking error 40-50 s (deg): roll {rms[0]:.4g}, pitch {rms[1]:.4g}, yaw {rms[2]:.4g} "
+          f"(paper's Table 2: 0.0024, 0.0010, 0.0015); {r.wall_time:.2f} s")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -17,6 +17,11 @@ e(t_k) = x1d(t_k) - x1(t_k) compares the reference and the plant at the same ins
 Also the shared helpers of the SSP masters (scripts/run_ssp_libcosim.py imports them).
 
     .venv/bin/python scripts/run_ssp_fmpy.py [--step 1e-3] [--ssp target/fmu/QuadrotorAttitudeLoop.ssp] [--container]
+                                             [--plant PLANT.fmu [--ssv FILE]...]
+
+--plant runs another plant in the system: scripts/swap_plant.py writes the system file around it
+(in a temporary folder) first. Before the run, every binding is checked against the FMU it binds;
+after initialization every bound value is read back and printed.
 
 --container also builds a container FMU of the system from the SSP with fmu-manipulation-toolbox
 (target/container/QuadrotorAttitudeLoop.fmu), validates it and runs it in FMPy.
@@ -33,6 +38,8 @@ from dataclasses import dataclass, field
 import numpy as np
 from lxml import etree
 
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 SSP = ROOT / "target" / "fmu" / "QuadrotorAttitudeLoop.ssp"
 #: Where --container builds the container FMU (not target/fmu: the generic tests glob it).
@@ -42,8 +49,6 @@ ANGLES = ["phi", "theta", "psi"]
 AXES = ["roll", "pitch", "yaw"]
 #: The paper's Table 2: RMS tracking error 40-50 s (deg), roll, pitch, yaw.
 PAPER_TABLE2 = np.array([0.0024, 0.0010, 0.0015])
-#: The parameters every master reads back after initialization.
-READ_BACK = [("plant", "d_tau_x"), ("controller", "J_y")]
 
 _NS = {
     "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
@@ -155,9 +160,64 @@ def run(ssp: pathlib.Path = SSP, step: float = 1e-3, stop: float | None = None) 
                       notes=["Jacobi, inputs start from 0.0; no sample at t = 0 (rows hold the outputs after each step)"])
 
 
-def read_back(ssp: pathlib.Path = SSP, names=READ_BACK) -> dict[str, float]:
+def model_descriptions(ssp: pathlib.Path) -> dict[str, "ModelDescription"]:
+    """{component: the plant-contract view of its FMU's model description}."""
+    import io
+    import zipfile
+
+    from plant_contract import ModelDescription
+
+    with zipfile.ZipFile(ssp) as zf:
+        root = etree.fromstring(zf.read("SystemStructure.ssd"))
+        out = {}
+        for c in root.iter(f"{{{_NS['ssd']}}}Component"):
+            with zipfile.ZipFile(io.BytesIO(zf.read(c.get("source")))) as fz:
+                out[c.get("name")] = ModelDescription.parse(fz.read("modelDescription.xml"))
+    return out
+
+
+def check_bindings(ssp: pathlib.Path) -> None:
+    """Stops, naming the binding and the FMU, when the file binds a variable its FMU lacks
+    (FMPy's runner would stop later with a bare KeyError; libcosim would skip it silently)."""
+    mds = model_descriptions(ssp)
+    problems = [f"{ssp}: {c}.{n} is bound, but {mds[c].model_name} (component {c}) has no variable {n!r}"
+                for c, values in bindings(ssp).items() for n in values if n not in mds[c].variables]
+    if problems:
+        sys.exit("\n".join(problems))
+
+
+def with_plant(ssp: pathlib.Path, plant: pathlib.Path | None, ssv: list[pathlib.Path], workdir: pathlib.Path) -> pathlib.Path:
+    """``ssp`` itself, or with ``plant`` swapped in (scripts/swap_plant.py, report printed)."""
+    if plant is None:
+        return ssp
+    from swap_plant import SwapError, swap
+
+    out = workdir / f"{plant.stem}Loop.ssp"
+    try:
+        for line in swap(plant, out, ssv, base=ssp):
+            print(f"swap-plant: {line}")
+    except SwapError as e:
+        sys.exit(f"swap-plant: {e}")
+    return out
+
+
+def add_system_options(ap: argparse.ArgumentParser) -> None:
+    ap.add_argument("--ssp", type=pathlib.Path, default=SSP, help="the system file")
+    ap.add_argument("--plant", type=pathlib.Path, help="run this plant FMU instead (docs/plant-contract.md)")
+    ap.add_argument("--ssv", type=pathlib.Path, action="append", default=[], metavar="FILE",
+                    help="with --plant: parameter values to bind (scripts/swap_plant.py --ssv)")
+
+
+def print_read_back(values: dict[str, float], ssp: pathlib.Path) -> None:
+    bound = bindings(ssp)
+    for k, v in values.items():
+        c, n = k.split(".", 1)
+        print(f"read back after initialization: {k} = {v!r} (.ssv: {bound[c][n]!r})")
+
+
+def read_back(ssp: pathlib.Path = SSP) -> dict[str, float]:
     """Instantiates the components as simulate_ssp does (`instantiate_fmu` with the same
-    parameter set, through initialization) and reads ``names`` back."""
+    parameter set, through initialization) and reads every bound value back."""
     from fmpy import extract
     from fmpy.ssp.simulation import free_fmu, get_value, instantiate_fmu
     from fmpy.ssp.ssd import find_components, read_ssd
@@ -172,7 +232,7 @@ def read_back(ssp: pathlib.Path = SSP, names=READ_BACK) -> dict[str, float]:
         for c in components.values():
             instantiate_fmu(c, unzipdir, start, stop, ps)
             done.append(c)
-        return {f"{c}.{v}": get_value(components[c], v) for c, v in names}
+        return {f"{c}.{v}": get_value(components[c], v) for c, values in bindings(ssp).items() for v in values}
     finally:
         for c in done:
             free_fmu(c)
@@ -242,18 +302,23 @@ def table2(traj: Trajectory, step: float) -> str:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--step", type=float, default=1e-3, help="communication step (s), default 1e-3")
-    ap.add_argument("--ssp", type=pathlib.Path, default=SSP, help="the system file")
+    add_system_options(ap)
     ap.add_argument("--stop", type=float, default=None, help="stop time (s), default the file's")
     ap.add_argument("--container", action="store_true",
                     help="also build a container FMU from the SSP (target/container/) and run it in FMPy")
     args = ap.parse_args()
     if not args.ssp.exists():
         sys.exit(f"{args.ssp} is missing: run `cargo xtask dist` first")
-    values = read_back(args.ssp)
-    bound = bindings(args.ssp)
-    for k, v in values.items():
-        c, n = k.split(".", 1)
-        print(f"read back after initialization: {k} = {v!r} (.ssv: {bound[c][n]!r})")
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as tmp:
+        main_on(with_plant(args.ssp, args.plant, args.ssv, pathlib.Path(tmp)), args)
+
+
+def main_on(ssp: pathlib.Path, args: argparse.Namespace) -> None:
+    check_bindings(ssp)
+    args.ssp = ssp
+    print_read_back(read_back(args.ssp), args.ssp)
     traj = run(args.ssp, args.step, args.stop)
     print(table2(traj, args.step))
     if args.container:

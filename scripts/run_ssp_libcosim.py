@@ -16,6 +16,9 @@ libcosim ignores FMI Enumeration variables (it warns and cannot set them): the c
 (proposed, measured, implicit, paper), which is the paper's scenario.
 
     .venv/bin/python scripts/run_ssp_libcosim.py [--step 1e-3] [--ssp target/fmu/QuadrotorAttitudeLoop.ssp]
+                                                 [--plant PLANT.fmu [--ssv FILE]...]
+
+--plant, the binding check and the read-back work as in scripts/run_ssp_fmpy.py.
 """
 from __future__ import annotations
 
@@ -28,15 +31,16 @@ import time as wallclock
 import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from run_ssp_fmpy import ANGLES, READ_BACK, SSP, Trajectory, bindings, experiment, table2  # noqa: E402
+from run_ssp_fmpy import (ANGLES, SSP, Trajectory, add_system_options, bindings, check_bindings,  # noqa: E402
+                          experiment, print_read_back, table2, with_plant)
 
 ENUM_NOTE = ("libcosim cannot set Enumerations: mode, torque_source, discretization (controller) "
              "and profile (reference) run at their defaults (proposed, measured, implicit, paper)")
-#: What is recorded: the signals the errors need, the commands, and the read-back parameters.
+#: What is recorded: the signals the errors need and the commands.
 RECORDED = {
     "reference": [f"{a}_ref" for a in ANGLES],
-    "plant": ANGLES + ["d_tau_x"],
-    "controller": ["u_x", "u_y", "u_z", "J_y"],
+    "plant": list(ANGLES),
+    "controller": ["u_x", "u_y", "u_z"],
 }
 
 
@@ -69,8 +73,9 @@ def _real_samples(observer, slave: int, vr: int, n: int):
 
 def run(ssp: pathlib.Path = SSP, step: float = 1e-3, stop: float | None = None,
         log_level: str = "ERROR") -> tuple[Trajectory, dict[str, float]]:
-    """The scenario in libcosim; also returns the READ_BACK parameters as libcosim's observer
-    saw them right after initialization (step 0)."""
+    """The scenario in libcosim; also returns every bound value as the FMUs hold it, read by a
+    last-value observer after the run (the bound parameters are fixed: they hold what they held
+    after initialization; the bound d_tau inputs are connected to nothing, so nothing moves them)."""
     from libcosimpy.CosimEnums import CosimVariableType
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
@@ -86,6 +91,8 @@ def run(ssp: pathlib.Path = SSP, step: float = 1e-3, stop: float | None = None,
             for name, i in slaves.items()}
     observer = CosimObserver.create_time_series(buffer_size=n + 10)
     execution.add_observer(observer)
+    last = CosimObserver.create_last_value()
+    execution.add_observer(last)
     for comp, names in RECORDED.items():
         for name in names:
             if not observer.start_time_series(slaves[comp], refs[comp][name], CosimVariableType.REAL):
@@ -108,7 +115,11 @@ def run(ssp: pathlib.Path = SSP, step: float = 1e-3, stop: float | None = None,
             signals[f"{comp}.{name}"] = values
     if len(time) != n + 1 or steps0[0] != 0:
         raise RuntimeError(f"libcosim recorded {len(time)} samples from step {steps0[0]}, expected {n + 1} from 0")
-    read_back = {f"{c}.{v}": float(signals[f"{c}.{v}"][0]) for c, v in READ_BACK}
+    read_back = {}
+    for c, values in bindings(ssp).items():
+        for v, value in values.items():
+            get = last.last_integer_values if isinstance(value, int) else last.last_real_values
+            read_back[f"{c}.{v}"] = get(slaves[c], [refs[c][v]])[0]
     traj = Trajectory("libcosim (libcosimpy)", time, signals, wall,
                       notes=["Jacobi, initial outputs propagated to the inputs before the first step", ENUM_NOTE])
     return traj, read_back
@@ -117,19 +128,21 @@ def run(ssp: pathlib.Path = SSP, step: float = 1e-3, stop: float | None = None,
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--step", type=float, default=1e-3, help="communication step (s), default 1e-3")
-    ap.add_argument("--ssp", type=pathlib.Path, default=SSP, help="the system file")
+    add_system_options(ap)
     ap.add_argument("--stop", type=float, default=None, help="stop time (s), default the file's")
     ap.add_argument("--log-level", default="ERROR", choices=["TRACE", "DEBUG", "INFO", "WARNING", "ERROR", "FATAL"],
                     help="libcosim's log level (WARNING shows the ignored Enumerations)")
     args = ap.parse_args()
     if not args.ssp.exists():
         sys.exit(f"{args.ssp} is missing: run `cargo xtask dist` first")
-    traj, values = run(args.ssp, args.step, args.stop, args.log_level)
-    bound = bindings(args.ssp)
-    for k, v in values.items():
-        c, n = k.split(".", 1)
-        print(f"read back after initialization: {k} = {v!r} (.ssv: {bound[c][n]!r})")
-    print(table2(traj, args.step))
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as tmp:
+        ssp = with_plant(args.ssp, args.plant, args.ssv, pathlib.Path(tmp))
+        check_bindings(ssp)
+        traj, values = run(ssp, args.step, args.stop, args.log_level)
+        print_read_back(values, ssp)
+        print(table2(traj, args.step))
 
 
 if __name__ == "__main__":

@@ -1,7 +1,9 @@
-"""Shared fixtures: every generic test runs once per packaged FMU in target/fmu.
+"""Shared fixtures: every generic test runs once per packaged FMU of this repository in target/fmu.
 
 The FMUs are globbed at collection time, so a new FMU (the plant, the controller) is tested
-as soon as `cargo xtask dist` writes it, with no change here. Building them is not this
+as soon as `cargo xtask dist` writes it, with no change here. Only FMUs whose model description
+is committed in modelDescription/ count: a plant of someone else's dropped into target/fmu is
+checked by the plant conformance suite (scripts/check-plant.sh), not by our implementation tests. Building them is not this
 suite's job: with no FMU at all, the tests fail and say what to run (a silent skip would
 let CI pass with nothing tested).
 
@@ -26,7 +28,7 @@ from fmi2_runner import FmuUnderTest  # noqa: E402
 
 ROOT = HERE.parent.parent
 FMU_DIR = ROOT / os.environ["FMU_DIR"] if os.environ.get("FMU_DIR") else ROOT / "target" / "fmu"
-FMU_PATHS = sorted(FMU_DIR.glob("*.fmu"))
+FMU_PATHS = sorted(p for p in FMU_DIR.glob("*.fmu") if (ROOT / "modelDescription" / f"{p.stem}.xml").is_file())
 DIST_COMMAND = "cargo xtask dist --debug" if FMU_DIR.name == "fmu-debug" else "cargo xtask dist"
 NO_FMU = f"no FMU found in {FMU_DIR}: run `{DIST_COMMAND}` in {ROOT} first"
 

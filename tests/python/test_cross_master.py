@@ -72,7 +72,7 @@ def _jacobi_loop(bound: dict, start: str) -> fm.Trajectory:
     then all three step. ``start``: "zero" (every input 0 before the first step) or
     "initial-outputs" (the inputs of the first step are the outputs after initialization,
     the controller's u evaluated from them)."""
-    comps = [cosim.Component(COMPONENTS[c], c, bound[c], 0.0, STOP) for c in ("reference", "controller", "plant")]
+    comps = [cosim.Component(cosim.fmu_path(COMPONENTS[c]), c, bound[c], 0.0, STOP) for c in ("reference", "controller", "plant")]
     ref, ctl, plt = comps
     try:
         read_ref, read_meas = ref.reader(cosim.REF_SIGNALS), plt.reader(cosim.MEASURED)
@@ -173,9 +173,8 @@ def test_connections_are_the_contract_with_units_and_nothing_unconnected(ssp, tm
 # ---- parameters -------------------------------------------------------------------------------
 
 
-def _expect(bound, key):
-    c, n = key.split(".", 1)
-    return bound[c][n]
+def _every_binding(bound):
+    return {f"{c}.{n}": v for c, values in bound.items() for n, v in values.items()}
 
 
 def test_the_ssv_holds_the_papers_disturbance(bound):
@@ -184,27 +183,23 @@ def test_the_ssv_holds_the_papers_disturbance(bound):
 
 
 def test_cosim_holds_the_ssv_values_after_initialization(ssp, bound):
-    # run_closed_loop instantiates its components exactly so (cosim.Component with the values).
-    for comp, name in fm.READ_BACK:
-        c = cosim.Component(COMPONENTS[comp], comp, bound[comp], 0.0, STOP)
+    # run_closed_loop instantiates its components exactly so (cosim.Component with the values),
+    # and reads every binding back after initialization.
+    for comp in ("reference", "controller", "plant"):
+        c = cosim.Component(cosim.fmu_path(COMPONENTS[comp]), comp, bound[comp], 0.0, STOP)
         try:
-            got = c.fmu.getReal([c.vr[name]])[0]
+            assert c.read_back == bound[comp], comp
+            assert c.read_back == {n: c.get(n) for n in bound[comp]}
         finally:
             c.close()
-        assert got == bound[comp][name], f"{comp}.{name}"
 
 
 def test_fmpy_holds_the_ssv_values_after_initialization(ssp, bound):
-    got = fm.read_back(ssp)
-    assert got == {f"{c}.{n}": _expect(bound, f"{c}.{n}") for c, n in fm.READ_BACK}
+    assert fm.read_back(ssp) == _every_binding(bound)
 
 
-def test_libcosim_holds_the_ssv_values_after_initialization(runs, bound):
-    got = runs["libcosim read-back"]
-    assert got == {f"{c}.{n}": _expect(bound, f"{c}.{n}") for c, n in fm.READ_BACK}
-    lib = runs["libcosim"]
-    for key in got:  # and keeps them for the whole run
-        assert np.all(lib.signals[key] == _expect(bound, key)), key
+def test_libcosim_holds_the_ssv_values(runs, bound):
+    assert runs["libcosim read-back"] == _every_binding(bound)
 
 
 def _container_start_values(fmu: Path) -> dict[str, dict[int, str]]:
@@ -245,10 +240,11 @@ def test_the_container_passes_the_ssv_values_as_start_values(container, bound, s
     starts = _container_start_values(container)
     with zipfile.ZipFile(ssp) as zf:
         zf.extractall(tmp_path)
-    for comp, name in fm.READ_BACK:
+    for comp, values in bound.items():
         md = read_model_description(str(tmp_path / "resources" / f"{COMPONENTS[comp]}.fmu"))
-        vr = next(v.valueReference for v in md.modelVariables if v.name == name)
-        assert float(starts[f"{COMPONENTS[comp]}.fmu"][vr]) == bound[comp][name], f"{comp}.{name}"
+        vrs = {v.name: v.valueReference for v in md.modelVariables}
+        for name, value in values.items():
+            assert float(starts[f"{COMPONENTS[comp]}.fmu"][vrs[name]]) == value, f"{comp}.{name}"
 
 
 # ---- trajectories -----------------------------------------------------------------------------

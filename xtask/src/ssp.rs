@@ -6,8 +6,9 @@
 //! (reference -> controller, plant -> controller, controller -> plant), checked against the
 //! contract's list so that a renamed variable fails the build instead of leaving a dangling
 //! connection; connectors (with units) only for connected variables; one parameter set per
-//! component holding every Real and Integer parameter at its start value plus the paper's
-//! Section 5 disturbance on the plant; the default experiment with the step in an
+//! component: the reference's and the controller's hold every Real and Integer parameter at its
+//! start value, the plant's only the paper's Section 5 disturbance (a swapped plant keeps its own
+//! parameters); the default experiment with the step in an
 //! `osp:FixedStepAlgorithm` annotation. No Enumeration appears anywhere (libcosim crashes on
 //! them; the contract chooses Enumeration defaults that need no setting).
 //! `docs/masters.md`, "Why the file looks like this", says why each choice is made.
@@ -354,10 +355,15 @@ pub fn generate(xmls: &[(&str, &str)]) -> Result<Files, String> {
             .insert(&c.end.1);
     }
 
-    // Parameter sets: every Real and Integer parameter at its start value, then the scenario.
+    // Parameter sets: every Real and Integer parameter of the reference and the controller at
+    // its start value, then the scenario. The plant's set holds the scenario only, so a plant
+    // swapped in keeps its own parameters instead of ours (docs/plant-contract.md).
     let mut params: BTreeMap<&str, Vec<Param>> = BTreeMap::new();
     for m in &models {
         let set = params.entry(m.component).or_default();
+        if m.component == "plant" {
+            continue;
+        }
         for v in &m.md.model_variables.variables {
             if v.causality != "parameter" {
                 continue;
@@ -667,7 +673,9 @@ mod tests {
         assert!(plant.contains(
             "<ssv:Parameter name=\"d_tau_y\"><ssv:Real value=\"-0.05\" unit=\"N.m\"/></ssv:Parameter>"
         ));
-        assert!(plant.contains("name=\"delay_capacity\"><ssv:Integer value=\"40001\"/>"));
+        // Only the scenario: a swapped plant keeps its own parameters.
+        assert!(!plant.contains("name=\"J_x\""), "{plant}");
+        assert_eq!(plant.matches("<ssv:Parameter ").count(), 3, "{plant}");
         let ctl = &f
             .ssv
             .iter()
