@@ -185,7 +185,9 @@ def swap(plant_fmu: Path, out: Path, ssv_files: list[Path], base: Path = BASE_SS
     with zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as z:
         # Fixed timestamps: the same inputs give the same archive, byte for byte.
         for n in ["SystemStructure.ssd"] + sorted(set(entries) - {"SystemStructure.ssd"}):
-            z.writestr(zipfile.ZipInfo(n, date_time=(1980, 1, 1, 0, 0, 0)), entries[n], zipfile.ZIP_DEFLATED)
+            # The FMUs are archives already: stored as they are, as cargo xtask dist stores them.
+            method = zipfile.ZIP_STORED if n.endswith(".fmu") else zipfile.ZIP_DEFLATED
+            z.writestr(zipfile.ZipInfo(n, date_time=(1980, 1, 1, 0, 0, 0)), entries[n], method)
     tmp.replace(out)
     report.append(f"wrote {out}")
     return report

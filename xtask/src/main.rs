@@ -11,6 +11,10 @@
 //! its model description is `modelDescription/<ModelName>.xml` (generated from the crate's
 //! variable table and checked by the crate's own test), its documentation fragment
 //! `<crate>/doc/equations.html`. A new FMU crate needs nothing here.
+//!
+//! A plant crate that also declares `plant-loop = "<SystemName>"` gets its own closed loop,
+//! `target/fmu/<SystemName>.ssp`: the system file above with that plant swapped in by
+//! `scripts/swap_plant.py`, the tool users run on their own plants (docs/plant-contract.md).
 
 mod capi;
 mod docs;
@@ -68,6 +72,8 @@ struct FmuCrate {
     package: String,
     model_name: String,
     dir: PathBuf,
+    /// The system file of the closed loop around this plant, if it declares one.
+    plant_loop: Option<String>,
 }
 
 fn main() -> ExitCode {
@@ -114,17 +120,15 @@ fn fmu_crates(meta: &Metadata) -> Vec<FmuCrate> {
         .packages
         .iter()
         .filter_map(|p| {
-            let name = p
-                .metadata
-                .as_ref()?
-                .get("fmu")?
-                .get("model-name")?
-                .as_str()?
-                .to_string();
+            let fmu = p.metadata.as_ref()?.get("fmu")?;
             Some(FmuCrate {
                 package: p.name.clone(),
-                model_name: name,
+                model_name: fmu.get("model-name")?.as_str()?.to_string(),
                 dir: p.manifest_path.parent()?.to_path_buf(),
+                plant_loop: fmu
+                    .get("plant-loop")
+                    .and_then(|v| v.as_str())
+                    .map(str::to_string),
             })
         })
         .collect();
@@ -161,9 +165,43 @@ fn dist(profile: Profile) -> Result<(), String> {
     let packaged: Vec<&str> = crates.iter().map(|c| c.model_name.as_str()).collect();
     let ssp = ssp::write(&meta.workspace_root, &out_dir, &packaged)?;
     println!("wrote {}", ssp.display());
+    for c in &crates {
+        if let Some(name) = &c.plant_loop {
+            let plant_ssp = swap_plant(
+                &meta,
+                &out_dir.join(format!("{}.fmu", c.model_name)),
+                &ssp,
+                name,
+            )?;
+            println!("wrote {}", plant_ssp.display());
+        }
+    }
     let capi = capi::dist(&meta)?;
     println!("wrote {}", capi.display());
     Ok(())
+}
+
+/// `<out_dir>/<name>.ssp`: `base` with `plant` swapped in by scripts/swap_plant.py (python3).
+fn swap_plant(meta: &Metadata, plant: &Path, base: &Path, name: &str) -> Result<PathBuf, String> {
+    let out = base.with_file_name(format!("{name}.ssp"));
+    let script = meta.workspace_root.join("scripts").join("swap_plant.py");
+    let run = Command::new("python3")
+        .arg(&script)
+        .arg(plant)
+        .arg(&out)
+        .arg("--base")
+        .arg(base)
+        .output()
+        .map_err(|e| format!("cannot run python3 {}: {e}", script.display()))?;
+    if !run.status.success() {
+        return Err(format!(
+            "{} {}: {}",
+            script.display(),
+            plant.display(),
+            String::from_utf8_lossy(&run.stderr).trim()
+        ));
+    }
+    Ok(out)
 }
 
 fn read(path: &Path) -> Result<String, String> {
