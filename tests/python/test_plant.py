@@ -1,5 +1,9 @@
 """QuadrotorAttitudePlant through FMPy, driven as a co-simulation master drives it.
 
+These are the tests of our implementation, at its own tolerances (a correct plant with another
+integrator may well fail some of them). What any plant must do is the plant contract, tested
+by scripts/check-plant.sh and tests/python/test_plant_conformance.py.
+
 Each test instantiates the packaged FMU with `fmpy.fmi2.FMU2Slave` (instantiate,
 setupExperiment, enter/exitInitializationMode), sets the inputs at every communication point,
 calls doStep and reads the outputs, and checks the result against an independent model
