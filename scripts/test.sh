@@ -22,10 +22,13 @@ echo "== cargo test (unit tests, then integration tests against target/fmu)"
 cargo test --workspace --quiet
 # Every later stage runs even if one fails, so one CI run reports everything.
 status=0
-echo "== pytest (release FMUs in target/fmu, fuzzer ${FUZZ_SECONDS:-120} s)"
-.venv/bin/python -m pytest -q tests/python || status=1
+# pytest-xdist spreads the tests over every core (PYTEST_WORKERS, default: one per core); every
+# test runs its FMUs in its own process or instance, so the workers never share one.
+workers="${PYTEST_WORKERS:-auto}"
+echo "== pytest (release FMUs in target/fmu, fuzzer ${FUZZ_SECONDS:-120} s, $workers workers)"
+.venv/bin/python -m pytest -q -n "$workers" tests/python || status=1
 echo "== pytest: the bad-call battery and the fuzzer against the debug FMUs in target/fmu-debug"
-FMU_DIR=target/fmu-debug FUZZ_SECONDS="${FUZZ_DEBUG_SECONDS:-45}" .venv/bin/python -m pytest -q \
+FMU_DIR=target/fmu-debug FUZZ_SECONDS="${FUZZ_DEBUG_SECONDS:-45}" .venv/bin/python -m pytest -q -n "$workers" \
     tests/python/test_call_sequence.py tests/python/test_instantiate.py tests/python/test_values.py \
     tests/python/test_fmu_state.py tests/python/test_state_resealed.py tests/python/test_handles.py \
     tests/python/test_fuzz.py || status=1
