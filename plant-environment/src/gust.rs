@@ -54,8 +54,8 @@ impl GustParams {
         {
             check(name, rms, range::GUST_RMS)?;
         }
-        check("gust.f_min", self.f_min, range::GUST_FREQUENCY)?;
-        check("gust.f_max", self.f_max, range::GUST_FREQUENCY)?;
+        check("gust.f_min", self.f_min, range::GUST_F_MIN)?;
+        check("gust.f_max", self.f_max, range::GUST_F_MAX)?;
         if self.f_min >= self.f_max {
             return Err(EnvError::EmptyGustBand {
                 f_min: self.f_min,

@@ -10,8 +10,11 @@ pub const RATE_STD: (f64, f64) = (0.0, 10.0);
 pub const TORQUE_STD: (f64, f64) = (0.0, 1e3);
 /// `gust.rms_*` (N m): as [`TORQUE_STD`].
 pub const GUST_RMS: (f64, f64) = (0.0, 1e3);
-/// `gust.f_min`, `gust.f_max` (Hz): from constant to well above any attitude loop's bandwidth.
-pub const GUST_FREQUENCY: (f64, f64) = (0.0, 1e3);
+/// `gust.f_min` (Hz): from constant up to well above any attitude loop's bandwidth. Below the
+/// least `gust.f_max`'s top, so that every `gust.f_min` the range allows has a band.
+pub const GUST_F_MIN: (f64, f64) = (0.0, 100.0);
+/// `gust.f_max` (Hz): above the least `gust.f_min`, so that every value has a band.
+pub const GUST_F_MAX: (f64, f64) = (1e-3, 1e3);
 /// `gust.components`: one to [`crate::MAX_GUST_COMPONENTS`].
 pub const GUST_COMPONENTS: (i32, i32) = (1, crate::MAX_GUST_COMPONENTS as i32);
 /// `noise.seed`, `gust.seed`: any non-negative Integer.
