@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="QuadrotorAttitudePlant" guid="{7423ce82-215f-56c4-9d19-2754b6eef04a}" description="Quadrotor attitude dynamics: ZYX Euler kinematics, rigid body with gyroscopic coupling, first-order-plus-time-delay actuator per axis" version="0.1.0" generationTool="fmi2-export (Rust)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="QuadrotorAttitudePlant" guid="{090d0701-e5e6-5d93-9109-956ae9bfa674}" description="Quadrotor attitude dynamics: ZYX Euler kinematics, rigid body with gyroscopic coupling, first-order-plus-time-delay actuator per axis" version="0.1.0" generationTool="fmi2-export (Rust)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="quadrotor_attitude_plant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N.m">
@@ -29,6 +29,9 @@
     </Unit>
     <Unit name="s">
       <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -189,6 +192,39 @@
     <ScalarVariable name="max_step" valueReference="48" description="largest RK4 sub-step inside a communication step; a step may take at most 1000000 sub-steps (h / max_step plus one per delay breakpoint)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.000001" max="1.0" start="0.001"/>
     </ScalarVariable>
+    <ScalarVariable name="noise.angle_std" valueReference="49" description="standard deviation of the Gaussian noise added to the measured phi, theta, psi at each communication point (0 = off)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.0" max="1.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="noise.rate_std" valueReference="50" description="standard deviation of the Gaussian noise added to the measured omega_x, omega_y, omega_z at each communication point (0 = off)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" min="0.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="noise.torque_std" valueReference="51" description="standard deviation of the Gaussian noise added to the measured tau_x, tau_y, tau_z at each communication point (0 = off)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" max="1000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="noise.seed" valueReference="52" description="seed of the sensor noise: a sample depends only on it, the time and the channel" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2147483647" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="gust.rms_x" valueReference="53" description="RMS of the gust torque added to d_tau_x inside the integrator (0 = off)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" max="1000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="gust.rms_y" valueReference="54" description="RMS of the gust torque added to d_tau_y inside the integrator (0 = off)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" max="1000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="gust.rms_z" valueReference="55" description="RMS of the gust torque added to d_tau_z inside the integrator (0 = off)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" max="1000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="gust.f_min" valueReference="56" description="lower edge of the gust&apos;s band (below gust.f_max)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Hz" min="0.0" max="100.0" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="gust.f_max" valueReference="57" description="upper edge of the gust&apos;s band" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Hz" min="0.001" max="1000.0" start="2.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="gust.components" valueReference="58" description="sinusoids per axis in the gust, one at a seeded frequency in each equal slice of the band" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="64" start="16"/>
+    </ScalarVariable>
+    <ScalarVariable name="gust.seed" valueReference="59" description="seed of the gust&apos;s frequencies and phases" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2147483647" start="1"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -221,33 +257,33 @@
       <Unknown index="33" dependencies="4 5 6" dependenciesKind="dependent dependent dependent"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="7" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
-      <Unknown index="8" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
-      <Unknown index="9" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
-      <Unknown index="10" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
-      <Unknown index="11" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
-      <Unknown index="12" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
-      <Unknown index="13" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
-      <Unknown index="14" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
-      <Unknown index="15" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
-      <Unknown index="16" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
-      <Unknown index="17" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
-      <Unknown index="18" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
-      <Unknown index="19" dependencies="4 5 6 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
-      <Unknown index="20" dependencies="4 5 6 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
-      <Unknown index="21" dependencies="4 5 6 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
-      <Unknown index="22" dependencies="1 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
-      <Unknown index="23" dependencies="2 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
-      <Unknown index="24" dependencies="3 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
-      <Unknown index="25" dependencies="4 5 6 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
-      <Unknown index="26" dependencies="4 5 6 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
-      <Unknown index="27" dependencies="4 5 6 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
-      <Unknown index="28" dependencies="1 2 3 4 5 6 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
-      <Unknown index="29" dependencies="1 2 3 4 5 6 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
-      <Unknown index="30" dependencies="1 2 3 4 5 6 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
-      <Unknown index="31" dependencies="4 5 6 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
-      <Unknown index="32" dependencies="4 5 6 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
-      <Unknown index="33" dependencies="4 5 6 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49"/>
+      <Unknown index="7" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="8" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="9" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="10" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="11" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="12" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="13" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="14" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="15" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="16" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="17" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="18" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="19" dependencies="4 5 6 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="20" dependencies="4 5 6 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="21" dependencies="4 5 6 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="22" dependencies="1 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="23" dependencies="2 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="24" dependencies="3 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="25" dependencies="4 5 6 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="26" dependencies="4 5 6 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="27" dependencies="4 5 6 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="28" dependencies="1 2 3 4 5 6 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="29" dependencies="1 2 3 4 5 6 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="30" dependencies="1 2 3 4 5 6 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="31" dependencies="4 5 6 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="32" dependencies="4 5 6 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="33" dependencies="4 5 6 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,4 +1,5 @@
-//! Fixed-step integration of one smooth piece (delayed command and disturbance constant).
+//! Fixed-step integration of one smooth piece (delayed command and disturbance input constant,
+//! the gust torque a smooth function of time).
 //!
 //! The actuator `T_a tau' = -tau + u` is linear and decoupled from the rest, so it is solved
 //! exactly over each sub-step (`tau(s) = u + (tau0 - u) exp(-s / T_a)`), and classical RK4
@@ -8,6 +9,8 @@
 //! cannot make the scheme unstable when T_a is made small. An adaptive or higher-order scheme
 //! buys nothing here: the pieces are short (<= one communication step) and the default
 //! sub-step already sits near rounding level for this plant.
+
+use plant_environment::Gust;
 
 use crate::physics::{
     self, PlantError, GIMBAL_COS_MIN, GIMBAL_MAX_TURN, GIMBAL_NEAR_COS, TICKS_PER_SECOND,
@@ -21,6 +24,28 @@ pub(crate) struct Model {
     pub max_step: f64,
 }
 
+/// What drives the body over a piece: the delayed command and the disturbance input, held,
+/// and the gust, evaluated at every stage time (`None` when off: nothing is added).
+pub(crate) struct Forcing<'a> {
+    pub u: [f64; 3],
+    pub d_tau: [f64; 3],
+    pub gust: Option<&'a Gust>,
+}
+
+impl Forcing<'_> {
+    /// The disturbance torque at `time_s`.
+    #[inline]
+    fn disturbance(&self, time_s: f64) -> [f64; 3] {
+        match self.gust {
+            Some(g) => {
+                let gust = g.torque(time_s);
+                std::array::from_fn(|i| self.d_tau[i] + gust[i])
+            }
+            None => self.d_tau,
+        }
+    }
+}
+
 /// Number of equal sub-steps of at most `max_step` for a piece of `len_s` seconds. The small
 /// relative slack keeps e.g. 7 ms / 1 ms at 7 despite the rounding of 1e-3.
 pub(crate) fn substeps(len_s: f64, max_step: f64) -> u64 {
@@ -28,15 +53,14 @@ pub(crate) fn substeps(len_s: f64, max_step: f64) -> u64 {
     ((q * (1.0 - 1e-12)).ceil() as u64).max(1)
 }
 
-/// Integrates `x` over `[t0, t0 + len]` (ticks, len > 0) with the delayed command `u` and the
-/// disturbance `d` held. On error `x` is partly advanced: the caller discards it.
+/// Integrates `x` over `[t0, t0 + len]` (ticks, len > 0) under `forcing`. On error `x` is
+/// partly advanced: the caller discards it.
 pub(crate) fn integrate_piece(
     x: &mut [f64; 9],
     t0: i64,
     len: i64,
     m: &Model,
-    u: [f64; 3],
-    d: [f64; 3],
+    forcing: &Forcing,
 ) -> Result<(), PlantError> {
     let len_s = len as f64 / TICKS_PER_SECOND as f64;
     let n = substeps(len_s, m.max_step);
@@ -48,11 +72,11 @@ pub(crate) fn integrate_piece(
     let t0_s = physics::ticks_to_seconds(t0);
     for i in 0..n {
         let time_s = t0_s + i as f64 * dt;
-        rk4_substep(x, dt, g_half, g_full, m, u, d, time_s).map_err(|e| match e {
+        rk4_substep(x, dt, g_half, g_full, m, forcing, time_s).map_err(|e| match e {
             PlantError::NonFiniteState { time_s, .. } => PlantError::NonFiniteState {
                 time_s,
-                u_delayed: u,
-                d_tau: d,
+                u_delayed: forcing.u,
+                d_tau: forcing.d_tau,
             },
             other => other,
         })?;
@@ -77,22 +101,27 @@ fn rk4_substep(
     g_half: f64,
     g_full: f64,
     m: &Model,
-    u: [f64; 3],
-    d: [f64; 3],
+    forcing: &Forcing,
     time_s: f64,
 ) -> Result<(), PlantError> {
+    let u = forcing.u;
     let tau0 = [x[6], x[7], x[8]];
     let tau_mid: [f64; 3] = std::array::from_fn(|i| tau0[i] + (u[i] - tau0[i]) * g_half);
     let tau_end: [f64; 3] = std::array::from_fn(|i| tau0[i] + (u[i] - tau0[i]) * g_full);
     let y0 = [x[0], x[1], x[2], x[3], x[4], x[5]];
     // The start state passed the same checks, so its cos(theta) is away from zero.
     let sign0 = x[1].cos().signum();
-    let rates = |y: &[f64; 6], tau: &[f64; 3]| rates(y, tau, m, d, sign0, dt, time_s);
+    let (d0, d_mid, d_end) = (
+        forcing.disturbance(time_s),
+        forcing.disturbance(time_s + 0.5 * dt),
+        forcing.disturbance(time_s + dt),
+    );
+    let rates = |y: &[f64; 6], tau: &[f64; 3], d: [f64; 3]| rates(y, tau, m, d, sign0, dt, time_s);
 
-    let k1 = rates(&y0, &tau0)?;
-    let k2 = rates(&axpy(&y0, 0.5 * dt, &k1), &tau_mid)?;
-    let k3 = rates(&axpy(&y0, 0.5 * dt, &k2), &tau_mid)?;
-    let k4 = rates(&axpy(&y0, dt, &k3), &tau_end)?;
+    let k1 = rates(&y0, &tau0, d0)?;
+    let k2 = rates(&axpy(&y0, 0.5 * dt, &k1), &tau_mid, d_mid)?;
+    let k3 = rates(&axpy(&y0, 0.5 * dt, &k2), &tau_mid, d_mid)?;
+    let k4 = rates(&axpy(&y0, dt, &k3), &tau_end, d_end)?;
     let y1: [f64; 6] =
         std::array::from_fn(|i| y0[i] + dt / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]));
     check(&y1, sign0, time_s + dt)?;
@@ -181,7 +210,12 @@ mod tests {
         let d = [0.05, -0.05, 0.05];
         let run = |max_step| {
             let mut x = x0;
-            integrate_piece(&mut x, 0, 100_000_000, &m(max_step), u, d).unwrap();
+            let forcing = Forcing {
+                u,
+                d_tau: d,
+                gust: None,
+            };
+            integrate_piece(&mut x, 0, 100_000_000, &m(max_step), &forcing).unwrap();
             x
         };
         let reference = run(1e-5);
@@ -210,7 +244,12 @@ mod tests {
         // The gyroscopic product overflows in the first stage.
         let mut x = [0.0, 0.0, 0.0, 1e200, 1e200, 0.0, 0.0, 0.0, 0.0];
         let d = [0.0, 0.0, 1e-3];
-        let e = integrate_piece(&mut x, 0, 1_000_000, &m, [0.5; 3], d).unwrap_err();
+        let forcing = Forcing {
+            u: [0.5; 3],
+            d_tau: d,
+            gust: None,
+        };
+        let e = integrate_piece(&mut x, 0, 1_000_000, &m, &forcing).unwrap_err();
         assert_eq!(
             e,
             PlantError::NonFiniteState {

@@ -7,6 +7,7 @@
 
 use std::fmt;
 
+use plant_environment::{EnvError, Gust, GustParams, GustSample};
 use serde::{Deserialize, Serialize};
 
 use crate::delay_line::{ActuatorDelayLine, Command};
@@ -127,6 +128,8 @@ pub struct PlantParams {
     pub max_step: f64,
     /// `delay_capacity`: how many commands the delay line holds within the last t_d.
     pub delay_capacity: i32,
+    /// `gust.*`: the gust torque added to `d_tau` inside the integrator (off by default).
+    pub gust: GustParams,
 }
 
 impl Default for PlantParams {
@@ -149,6 +152,7 @@ impl Default for PlantParams {
             tau_z_0: 0.0,
             max_step: DEFAULT_MAX_STEP,
             delay_capacity: DEFAULT_DELAY_CAPACITY,
+            gust: GustParams::default(),
         }
     }
 }
@@ -228,7 +232,7 @@ impl PlantParams {
                 max: max.into(),
             });
         }
-        Ok(())
+        self.gust.validate().map_err(PlantError::Environment)
     }
 }
 
@@ -283,6 +287,8 @@ pub enum PlantError {
     NegativeStep { h_s: f64 },
     /// t + h (+ t_d) leaves the tick range.
     TimeOverflow { time_s: f64 },
+    /// A `gust.*` parameter is refused.
+    Environment(EnvError),
 }
 
 impl fmt::Display for PlantError {
@@ -379,6 +385,7 @@ impl fmt::Display for PlantError {
                     "time t = {time_s} s (plus t_d) is beyond the plant's time range"
                 )
             }
+            PlantError::Environment(e) => e.fmt(f),
         }
     }
 }
@@ -395,9 +402,9 @@ pub struct Truth {
     pub f1_d1: [f64; 3],
     /// d^2 f1 / dt^2 (rad/s^3), with the right derivative of tau.
     pub f1_d2: [f64; 3],
-    /// f2 = -w x (J w) + d_tau (N m).
+    /// f2 = -w x (J w) + d_tau + gust (N m).
     pub f2: [f64; 3],
-    /// d f2 / dt (N m/s), d_tau held.
+    /// d f2 / dt (N m/s), d_tau held (the gust's derivative included).
     pub f2_d1: [f64; 3],
     /// f3 = u(t - t_d) - u(t) (N m).
     pub f3: [f64; 3],
@@ -439,7 +446,9 @@ pub fn body_accel(j: [f64; 3], w: [f64; 3], tau: [f64; 3], d: [f64; 3]) -> [f64;
 }
 
 /// [`Truth`] at state `x`: `u_del` is the delayed command in force just after the instant (it
-/// sets the right derivative of tau), `u_now` the command set at the instant, `d` held.
+/// sets the right derivative of tau), `u_now` the command set at the instant, `d_tau` held, and
+/// `gust` the gust torque at the instant with its derivative (`None` when off, so that the
+/// numbers are exactly those without a gust).
 ///
 /// Derivation (s = sin, c = cos; A = wy s(phi) + wz c(phi), B = wy c(phi) - wz s(phi) = theta_dot,
 /// T = tan(theta), S = sec(theta), so T' = S^2 B, S' = S T B):
@@ -449,15 +458,17 @@ pub fn body_accel(j: [f64; 3], w: [f64; 3], tau: [f64; 3], d: [f64; 3]) -> [f64;
 ///   phi'' = wx' + A' T + A T';  T'' = 2 S^2 T B^2 + S^2 B';  S'' = S T^2 B^2 + S^3 B^2 + S T B';
 ///   f1'  = (A' T + A T', B' - wy', A' S + A S' - wz');
 ///   f1'' = (A'' T + 2 A' T' + A T'', B'' - wy'', A'' S + 2 A' S' + A S'' - wz'');
-///   w' = J^-1 (g(w) + tau + d), w'' = J^-1 (g'(w, w') + tau'), tau' = (u_del - tau) / T_a;
-///   f2 = g(w) + d, f2' = g'(w, w') with g_x' = (Jy - Jz)(wy' wz + wy wz') etc.
+///   w' = J^-1 (g(w) + tau + d), w'' = J^-1 (g'(w, w') + tau' + d'), tau' = (u_del - tau) / T_a;
+///   f2 = g(w) + d, f2' = g'(w, w') + d' with g_x' = (Jy - Jz)(wy' wz + wy wz') etc.;
+///   d = d_tau + gust, d' = gust' (d_tau is held).
 pub fn truth_at(
     x: &[f64; 9],
     j: [f64; 3],
     t_a: f64,
     u_del: [f64; 3],
     u_now: [f64; 3],
-    d: [f64; 3],
+    d_tau: [f64; 3],
+    gust: Option<&GustSample>,
 ) -> Truth {
     let w = [x[3], x[4], x[5]];
     let tau = [x[6], x[7], x[8]];
@@ -466,14 +477,23 @@ pub fn truth_at(
     let t = st / ct;
     let s = 1.0 / ct;
 
+    let d = match gust {
+        Some(g) => std::array::from_fn(|i| d_tau[i] + g.torque[i]),
+        None => d_tau,
+    };
     let g = gyroscopic(j, w);
     let w1 = body_accel(j, w, tau, d);
     let tau1: [f64; 3] = std::array::from_fn(|i| (u_del[i] - tau[i]) / t_a);
-    let g1 = [
+    let gyro1 = [
         (j[1] - j[2]) * (w1[1] * w[2] + w[1] * w1[2]),
         (j[2] - j[0]) * (w1[2] * w[0] + w[2] * w1[0]),
         (j[0] - j[1]) * (w1[0] * w[1] + w[0] * w1[1]),
     ];
+    // f2' = g'(w, w') + d'.
+    let g1 = match gust {
+        Some(g) => std::array::from_fn(|i| gyro1[i] + g.torque_d1[i]),
+        None => gyro1,
+    };
     let w2: [f64; 3] = std::array::from_fn(|i| (g1[i] + tau1[i]) / j[i]);
 
     let a = w[1] * sp + w[2] * cp;
@@ -539,6 +559,8 @@ pub struct QuadrotorPlant {
     time_ticks: i64,
     x: [f64; 9],
     delay: ActuatorDelayLine,
+    /// Built from `params.gust`; serialized as those parameters.
+    gust: Gust,
 }
 
 impl Clone for QuadrotorPlant {
@@ -550,6 +572,7 @@ impl Clone for QuadrotorPlant {
             time_ticks: self.time_ticks,
             x: self.x,
             delay: self.delay.clone(),
+            gust: self.gust.clone(),
         }
     }
 
@@ -562,6 +585,7 @@ impl Clone for QuadrotorPlant {
         self.time_ticks = source.time_ticks;
         self.x = source.x;
         self.delay.clone_from(&source.delay);
+        self.gust.clone_from(&source.gust);
     }
 }
 
@@ -580,7 +604,9 @@ impl QuadrotorPlant {
             });
         }
         let delay = ActuatorDelayLine::new(params.delay_capacity as usize, params.tau_0())?;
+        let gust = Gust::new(params.gust).map_err(PlantError::Environment)?;
         Ok(QuadrotorPlant {
+            gust,
             x: params.initial_state(),
             params,
             t_d_ticks,
@@ -592,7 +618,7 @@ impl QuadrotorPlant {
 
     /// Records command `u` (N m, held from `t` on) at `t` (ticks) and integrates the state
     /// exactly to `t + h`, stopping at every instant where the delayed command changes;
-    /// `d_tau` is held over the step. `h = 0` only records `u`; a command recorded again at the
+    /// `d_tau` is held over the step, the gust (if on) is added at every stage time. `h = 0` only records `u`; a command recorded again at the
     /// same tick replaces the earlier one. Never allocates. On error nothing changes.
     pub fn step(&mut self, t: i64, h: i64, u: [f64; 3], d_tau: [f64; 3]) -> Result<(), PlantError> {
         if t != self.time_ticks {
@@ -672,7 +698,12 @@ impl QuadrotorPlant {
                 Some(n) if n + td < end => n + td,
                 _ => end,
             };
-            integrator::integrate_piece(&mut x, cur, piece_end - cur, &model, f.u, d_tau)?;
+            let forcing = integrator::Forcing {
+                u: f.u,
+                d_tau,
+                gust: (!self.gust.is_off()).then_some(&self.gust),
+            };
+            integrator::integrate_piece(&mut x, cur, piece_end - cur, &model, &forcing)?;
             cur = piece_end;
         }
 
@@ -773,7 +804,14 @@ impl QuadrotorPlant {
                 .into_iter()
                 .zip(params.fields())
                 .find(|(a, b)| a.1.to_bits() != b.1.to_bits())
-                .map_or("delay_capacity", |(a, _)| a.0);
+                .map_or(
+                    if self.params.delay_capacity != params.delay_capacity {
+                        "delay_capacity"
+                    } else {
+                        "gust.*"
+                    },
+                    |(a, _)| a.0,
+                );
             return Err(format!(
                 "the plant state was built with another {differs} than the parameter holds"
             ));
@@ -796,6 +834,9 @@ impl QuadrotorPlant {
         if self.x[1].cos().abs() < GIMBAL_COS_MIN {
             return Err(format!("theta = {} rad is at gimbal lock", self.x[1]));
         }
+        if *self.gust.params() != params.gust {
+            return Err("the gust does not match the gust.* parameters".into());
+        }
         if self.delay.capacity() != params.delay_capacity as usize
             || self.delay.initial() != params.tau_0()
         {
@@ -808,6 +849,7 @@ impl QuadrotorPlant {
     /// disturbance `d_tau` (held from now on).
     pub fn truth(&self, u_now: [f64; 3], d_tau: [f64; 3]) -> Truth {
         let u_del = self.delayed_command(u_now);
+        let gust = (!self.gust.is_off()).then(|| self.gust.sample(self.time_s()));
         truth_at(
             &self.x,
             self.params.inertia(),
@@ -815,6 +857,7 @@ impl QuadrotorPlant {
             u_del,
             u_now,
             d_tau,
+            gust.as_ref(),
         )
     }
 }
@@ -1010,11 +1053,13 @@ mod tests {
     /// A finely integrated trajectory and the truth at each point, with a constant command.
     fn truth_trajectory(
         t_d: f64,
+        gust: GustParams,
         delta: i64,
         steps: usize,
     ) -> (PlantParams, Vec<[f64; 9]>, Vec<Truth>) {
         let p = PlantParams {
             t_d,
+            gust,
             phi_0: 0.3,
             theta_0: -0.4,
             psi_0: 0.2,
@@ -1051,8 +1096,17 @@ mod tests {
     fn true_disturbances_match_finite_differences() {
         let delta = MS;
         let dt = ticks_to_seconds(delta);
-        for t_d in [0.0, 0.04] {
-            let (p, xs, ts) = truth_trajectory(t_d, delta, 400);
+        // The gust's smooth torque enters f2 and, through its derivative, f2_d1 and f1_d2.
+        let gust = GustParams {
+            rms: [0.03, 0.02, 0.04],
+            ..GustParams::default()
+        };
+        for (t_d, gust) in [
+            (0.0, GustParams::default()),
+            (0.04, GustParams::default()),
+            (0.04, gust),
+        ] {
+            let (p, xs, ts) = truth_trajectory(t_d, gust, delta, 400);
             let j = p.inertia();
             // Past the kink of tau at t_d (and 2 delta of stencil).
             let first = ((t_d / dt) as usize) + 3;
@@ -1082,8 +1136,9 @@ mod tests {
                 }
             }
             println!(
-                "t_d = {t_d}: errors f1 {e_f1:e}, f2 {e_f2:e}, f1_d1 {e_f1d1:e}, f1_d2 {e_f1d2:e}, \
-                 f2_d1 {e_f2d1:e}; magnitudes {scale:?}"
+                "t_d = {t_d}, gust {:?}: errors f1 {e_f1:e}, f2 {e_f2:e}, f1_d1 {e_f1d1:e}, f1_d2 {e_f1d2:e}, \
+                 f2_d1 {e_f2d1:e}; magnitudes {scale:?}",
+                gust.rms
             );
             assert!(
                 scale.iter().all(|s| *s > 1e-3),
