@@ -19,8 +19,9 @@ use fmi2_export::{
 };
 use hosmdo_control::ControlError;
 use hosmdo_control::{
-    range, AttitudeController, AxisParams, AxisReference, CommandSample, ControlMode,
-    ControllerParams, Discretization, Evaluation, FeedbackGains, HosmdoGains, Sample, TorqueSource,
+    gain_rule, range, AttitudeController, AxisParams, AxisReference, CommandSample, ControlMode,
+    ControllerParams, DerivativeBounds, Discretization, Evaluation, FeedbackGains, GainRule,
+    HosmdoGains, Sample, TorqueSource,
 };
 use serde::{Deserialize, Serialize};
 
@@ -67,6 +68,23 @@ pub static DISCRETIZATION: EnumType = EnumType {
     ],
 };
 
+pub static GAIN_RULE: EnumType = EnumType {
+    name: "GainRule",
+    description: "How the observers' betas are chosen",
+    items: &[
+        ("table", "the betas as given (Table 1 by default)"),
+        (
+            "levant",
+            "Levant's coefficients scaled by each observer's bound L: beta_i = lambda_i \
+             L^((i+1)/(n+1)); the given betas are not used",
+        ),
+        (
+            "scaled",
+            "the given betas as the coefficients, scaled by each observer's bound L the same way",
+        ),
+    ],
+};
+
 const AXES: [&str; 3] = ["roll", "pitch", "yaw"];
 
 /// Magnitude limits of the inputs, wide enough for any flight (an unwrapped yaw of 1e6 rad is
@@ -106,6 +124,11 @@ pub struct Vars {
     hosmdo2: [[Vr; 3]; 3],
     hosmdo3: [[Vr; 3]; 3],
     u_max: Vr,
+    gain_rule: Vr,
+    /// `[axis]`: `hosmdo1.L`, `hosmdo2.L`, `hosmdo3.L`
+    bounds: [[Vr; 3]; 3],
+    /// `[axis]`: the betas the observers use, HOSMDO1 beta0-3, HOSMDO2 beta0-2, HOSMDO3 beta0-2
+    betas_used: [[Vr; 10]; 3],
 }
 
 /// Everything that evolves. Serialized as the controller and the virtual sensor's pending
@@ -287,8 +310,53 @@ fn write_outputs(vars: &Vars, v: &mut Values, out: &hosmdo_control::ControllerOu
     }
 }
 
-/// The controller's parameters as the variables hold them.
-fn controller_params(vars: &Vars, v: &Values) -> ControllerParams {
+/// The betas of `axis` in the order of [`Vars::betas_used`].
+fn betas(axis: &AxisParams) -> [f64; 10] {
+    let (h1, h2, h3) = (axis.hosmdo1, axis.hosmdo2, axis.hosmdo3);
+    [
+        h1.beta(0),
+        h1.beta(1),
+        h1.beta(2),
+        h1.beta(3),
+        h2.beta(0),
+        h2.beta(1),
+        h2.beta(2),
+        h3.beta(0),
+        h3.beta(1),
+        h3.beta(2),
+    ]
+}
+
+/// The gain rule and the bounds as the variables hold them.
+fn gain_rule_of(vars: &Vars, v: &Values) -> (GainRule, [DerivativeBounds; 3]) {
+    let rule = match v.integer(vars.gain_rule) {
+        2 => GainRule::Levant,
+        3 => GainRule::Scaled,
+        _ => GainRule::Table,
+    };
+    let bounds = vars.bounds.map(|b| {
+        let [hosmdo1, hosmdo2, hosmdo3] = v.real3(&b);
+        DerivativeBounds {
+            hosmdo1,
+            hosmdo2,
+            hosmdo3,
+        }
+    });
+    (rule, bounds)
+}
+
+/// The controller's parameters as the variables hold them, the gain rule applied.
+fn controller_params(vars: &Vars, v: &Values) -> Result<ControllerParams, ControlError> {
+    let mut params = given_params(vars, v);
+    let (rule, bounds) = gain_rule_of(vars, v);
+    for (a, axis) in params.axes.iter_mut().enumerate() {
+        *axis = axis.with_gain_rule(rule, &bounds[a], a)?;
+    }
+    Ok(params)
+}
+
+/// The controller's parameters as the variables hold them, the betas as given.
+fn given_params(vars: &Vars, v: &Values) -> ControllerParams {
     let axis = |a: usize| {
         let k = v.real3(&vars.k[a]);
         let h1 = vars.hosmdo1[a].map(|vr| v.real(vr));
@@ -545,6 +613,45 @@ impl Fmi2Model for ControllerFmu {
             bounds(range::COMMAND_LIMIT),
             "command saturation per axis; 0 means none",
         );
+        let gain_rule = t.enum_parameter("gain_rule", &GAIN_RULE, "how the betas are chosen");
+        let bound_meaning = [
+            ("HOSMDO1", "|f1'''|, rad/s4"),
+            ("HOSMDO2", "|f2''|, N.m/s2"),
+            ("HOSMDO3", "|f3''|, N.m/s2"),
+        ];
+        let bounds = std::array::from_fn(|a| {
+            std::array::from_fn(|i| {
+                let (observer, bound) = bound_meaning[i];
+                t.real_parameter(
+                    &format!("{}.hosmdo{}.L", AXES[a], i + 1),
+                    "",
+                    1.0,
+                    bounds(gain_rule::BOUND),
+                    &format!(
+                        "{}: {observer} bound L on {bound} (gain_rule levant or scaled)",
+                        AXES[a]
+                    ),
+                )
+            })
+        });
+        let betas_used = std::array::from_fn(|a| {
+            std::array::from_fn(|k| {
+                let (observer, i) = match k {
+                    0..=3 => (1, k),
+                    4..=6 => (2, k - 4),
+                    _ => (3, k - 7),
+                };
+                t.real_output(
+                    &format!("{}.hosmdo{observer}.beta{i}_used", AXES[a]),
+                    "",
+                    Dependencies::None,
+                    &format!(
+                        "{}: HOSMDO{observer} gain beta{i} in use, after gain_rule",
+                        AXES[a]
+                    ),
+                )
+            })
+        });
         Vars {
             attitude,
             rates,
@@ -565,17 +672,23 @@ impl Fmi2Model for ControllerFmu {
             hosmdo2,
             hosmdo3,
             u_max,
+            gain_rule,
+            bounds,
+            betas_used,
         }
     }
 
     fn check_parameters(vars: &Vars, v: &Values) -> Result<(), String> {
-        controller_params(vars, v)
+        // The given betas are checked whatever the rule, so that a set never depends on the
+        // order in which gain_rule and the betas are set.
+        given_params(vars, v)
             .validate()
+            .and_then(|_| controller_params(vars, v)?.validate())
             .map_err(|e| e.to_string())
     }
 
     fn instantiate(vars: &Vars, v: &Values, _start: Time) -> Result<Self, String> {
-        let params = controller_params(vars, v);
+        let params = controller_params(vars, v).map_err(|e| e.to_string())?;
         let controller = AttitudeController::new(params).map_err(|e| e.to_string())?;
         let delay_buffer = vec![CommandSample::ZERO; params.delay_buffer_len()];
         Ok(ControllerFmu {
@@ -591,6 +704,11 @@ impl Fmi2Model for ControllerFmu {
         v: &mut Values,
         point: Point,
     ) -> Result<(), String> {
+        for (vrs, axis) in vars.betas_used.iter().zip(&self.controller.params().axes) {
+            for (vr, beta) in vrs.iter().zip(betas(axis)) {
+                v.set_real(*vr, beta);
+            }
+        }
         // Before the first committed sample (initialization mode included) the current
         // inputs are always the sample: there is nothing else the outputs could describe.
         if point.inputs_set || self.controller.samples_committed() == 0 {
@@ -621,8 +739,9 @@ impl Fmi2Model for ControllerFmu {
     }
 
     fn validate_restored(&self, vars: &Vars, v: &Values, _now: Time) -> Result<(), String> {
+        let params = controller_params(vars, v).map_err(|e| e.to_string())?;
         self.controller
-            .check_state(&controller_params(vars, v), &self.delay_buffer)
+            .check_state(&params, &self.delay_buffer)
             .map_err(|e| e.to_string())
     }
 }
@@ -898,6 +1017,43 @@ mod tests {
         // Nothing changed: with a sane reference the step goes on.
         v.set_real(vars.reference[0][0], 0.3);
         c.do_step(&vars, &mut v, ms_step(1)).unwrap();
+    }
+
+    #[test]
+    fn the_betas_in_use_are_the_rules() {
+        let (vars, _, mut v) = setup();
+        let used = |c: &mut ControllerFmu, v: &mut Values| {
+            read(c, &vars, v, Time::ZERO, true);
+            vars.betas_used.map(|axis| axis.map(|vr| v.real(vr)))
+        };
+        let mut c = ControllerFmu::instantiate(&vars, &v, Time::ZERO).unwrap();
+        assert_eq!(used(&mut c, &mut v), [betas(&AxisParams::PAPER); 3]);
+        // Levant: beta_i = lambda_i L^((i+1)/(n+1)), each observer and axis its own L.
+        v.set_real(vars.gain_rule, 2.0);
+        let l = [[2.0, 0.1, 50.0], [1.0, 3.0, 0.5], [8.0, 1e-3, 1e3]];
+        for (vrs, ls) in vars.bounds.iter().zip(l) {
+            for (vr, x) in vrs.iter().zip(ls) {
+                v.set_real(*vr, x);
+            }
+        }
+        let mut c = ControllerFmu::instantiate(&vars, &v, Time::ZERO).unwrap();
+        let lambda = [3.0, 4.16, 3.06, 1.1, 2.0, 2.12, 1.1, 2.0, 2.12, 1.1];
+        for (a, axis) in used(&mut c, &mut v).iter().enumerate() {
+            for (k, beta) in axis.iter().enumerate() {
+                let (bound, i, n) = match k {
+                    0..=3 => (l[a][0], k, 3),
+                    4..=6 => (l[a][1], k - 4, 2),
+                    _ => (l[a][2], k - 7, 2),
+                };
+                let expect = lambda[k] * bound.powf((i + 1) as f64 / (n + 1) as f64);
+                assert!((beta / expect - 1.0).abs() < 1e-14, "axis {a} beta {k}");
+            }
+        }
+        // A bound that leaves the betas' range is refused by name.
+        v.set_real(vars.gain_rule, 3.0);
+        v.set_real(vars.bounds[1][2], 1e-6);
+        let e = ControllerFmu::check_parameters(&vars, &v).unwrap_err();
+        assert!(e.contains("pitch.hosmdo3.L"), "{e}");
     }
 
     #[test]

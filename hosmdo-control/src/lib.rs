@@ -18,6 +18,7 @@ extern crate std;
 
 pub mod controller;
 pub mod error;
+pub mod gain_rule;
 pub mod laws;
 pub mod observer;
 pub mod range;
@@ -31,6 +32,7 @@ pub use controller::{
     ControllerParams, Evaluation, Sample, TorqueSource,
 };
 pub use error::ControlError;
+pub use gain_rule::{DerivativeBounds, GainRule, LEVANT_ORDER_2, LEVANT_ORDER_3};
 pub use laws::{
     proposed_law, reduced_law, AxisReference, ChannelState, DisturbanceEstimates, FeedbackGains,
     LawOutput,
