@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="QuadrotorAttitudePlant" guid="{090d0701-e5e6-5d93-9109-956ae9bfa674}" description="Quadrotor attitude dynamics: ZYX Euler kinematics, rigid body with gyroscopic coupling, first-order-plus-time-delay actuator per axis" version="0.1.0" generationTool="fmi2-export (Rust)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="QuadrotorAttitudePlant" guid="{a4dff8f7-758c-5487-8481-8010fcb6f712}" description="Quadrotor attitude dynamics: ZYX Euler kinematics, rigid body with gyroscopic coupling, first-order-plus-time-delay actuator per axis" version="0.1.0" generationTool="fmi2-export (Rust)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="quadrotor_attitude_plant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N.m">
@@ -63,31 +63,31 @@
     <ScalarVariable name="d_tau_z" valueReference="5" description="external disturbance torque about body z" causality="input" variability="continuous">
       <Real unit="N.m" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="phi" valueReference="6" description="Euler angle phi (ZYX)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi" valueReference="6" description="Euler angle phi (ZYX), measured: with noise.angle_std" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="theta" valueReference="7" description="Euler angle theta (ZYX)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="theta" valueReference="7" description="Euler angle theta (ZYX), measured: with noise.angle_std" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="psi" valueReference="8" description="Euler angle psi (ZYX)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="psi" valueReference="8" description="Euler angle psi (ZYX), measured: with noise.angle_std" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="omega_x" valueReference="9" description="body rate about x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="omega_x" valueReference="9" description="body rate about x, measured: with noise.rate_std" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="omega_y" valueReference="10" description="body rate about y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="omega_y" valueReference="10" description="body rate about y, measured: with noise.rate_std" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="omega_z" valueReference="11" description="body rate about z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="omega_z" valueReference="11" description="body rate about z, measured: with noise.rate_std" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_x" valueReference="12" description="torque the actuator delivers about x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_x" valueReference="12" description="torque the actuator delivers about x, measured: with noise.torque_std" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_y" valueReference="13" description="torque the actuator delivers about y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_y" valueReference="13" description="torque the actuator delivers about y, measured: with noise.torque_std" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_z" valueReference="14" description="torque the actuator delivers about z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_z" valueReference="14" description="torque the actuator delivers about z, measured: with noise.torque_std" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <ScalarVariable name="f1_x" valueReference="15" description="true kinematic disturbance f1 = Theta_dot - omega" causality="output" variability="continuous" initial="calculated">
@@ -99,13 +99,13 @@
     <ScalarVariable name="f1_z" valueReference="17" description="true kinematic disturbance f1 = Theta_dot - omega" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="f2_x" valueReference="18" description="true lumped torque disturbance f2 = -omega x (J omega) + d_tau" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f2_x" valueReference="18" description="true lumped torque disturbance f2 = -omega x (J omega) + d_tau + gust" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="f2_y" valueReference="19" description="true lumped torque disturbance f2 = -omega x (J omega) + d_tau" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f2_y" valueReference="19" description="true lumped torque disturbance f2 = -omega x (J omega) + d_tau + gust" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="f2_z" valueReference="20" description="true lumped torque disturbance f2 = -omega x (J omega) + d_tau" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f2_z" valueReference="20" description="true lumped torque disturbance f2 = -omega x (J omega) + d_tau + gust" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <ScalarVariable name="f3_x" valueReference="21" description="true actuator disturbance f3 = u(t - t_d) - u(t)" causality="output" variability="continuous" initial="calculated">
@@ -225,6 +225,15 @@
     <ScalarVariable name="gust.seed" valueReference="59" description="seed of the gust&apos;s frequencies and phases" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2147483647" start="1"/>
     </ScalarVariable>
+    <ScalarVariable name="phi_true" valueReference="60" description="Euler angle phi without sensor noise (the state itself)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_true" valueReference="61" description="Euler angle theta without sensor noise (the state itself)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi_true" valueReference="62" description="Euler angle psi without sensor noise (the state itself)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -255,6 +264,9 @@
       <Unknown index="31" dependencies="4 5 6" dependenciesKind="dependent dependent dependent"/>
       <Unknown index="32" dependencies="4 5 6" dependenciesKind="dependent dependent dependent"/>
       <Unknown index="33" dependencies="4 5 6" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="61" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="7" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
@@ -284,6 +296,9 @@
       <Unknown index="31" dependencies="4 5 6 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
       <Unknown index="32" dependencies="4 5 6 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
       <Unknown index="33" dependencies="4 5 6 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="61" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="62" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="63" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

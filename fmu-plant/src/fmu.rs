@@ -48,6 +48,8 @@ pub struct Vars {
     gust_f_max: Vr,
     gust_components: Vr,
     gust_seed: Vr,
+    /// The Euler angles without sensor noise, for judging the tracking.
+    attitude_true: [Vr; 3],
 }
 
 #[derive(Debug, Serialize, Deserialize)]
@@ -189,7 +191,7 @@ impl Fmi2Model for PlantFmu {
                 n,
                 "rad",
                 Dependencies::None,
-                &format!("Euler angle {n} (ZYX)"),
+                &format!("Euler angle {n} (ZYX), measured: with noise.angle_std"),
             )
         });
         let omega = each(|i| {
@@ -197,7 +199,7 @@ impl Fmi2Model for PlantFmu {
                 &format!("omega_{}", AXES[i]),
                 "rad/s",
                 Dependencies::None,
-                &format!("body rate about {}", AXES[i]),
+                &format!("body rate about {}, measured: with noise.rate_std", AXES[i]),
             )
         });
         let tau = each(|i| {
@@ -205,7 +207,10 @@ impl Fmi2Model for PlantFmu {
                 &format!("tau_{}", AXES[i]),
                 "N.m",
                 Dependencies::None,
-                &format!("torque the actuator delivers about {}", AXES[i]),
+                &format!(
+                    "torque the actuator delivers about {}, measured: with noise.torque_std",
+                    AXES[i]
+                ),
             )
         });
         let f1 = each(|i| {
@@ -221,7 +226,7 @@ impl Fmi2Model for PlantFmu {
                 &format!("f2_{}", AXES[i]),
                 "N.m",
                 Dependencies::Inputs(all_d.clone()),
-                "true lumped torque disturbance f2 = -omega x (J omega) + d_tau",
+                "true lumped torque disturbance f2 = -omega x (J omega) + d_tau + gust",
             )
         });
         let f3 = each(|i| {
@@ -415,6 +420,15 @@ impl Fmi2Model for PlantFmu {
             env_range::SEED.1,
             "seed of the gust's frequencies and phases",
         );
+        let attitude_true = each(|i| {
+            let n = ["phi", "theta", "psi"][i];
+            t.real_output(
+                &format!("{n}_true"),
+                "rad",
+                Dependencies::None,
+                &format!("Euler angle {n} without sensor noise (the state itself)"),
+            )
+        });
         Vars {
             u,
             d_tau,
@@ -442,6 +456,7 @@ impl Fmi2Model for PlantFmu {
             gust_f_max,
             gust_components,
             gust_seed,
+            attitude_true,
         }
     }
 
@@ -461,6 +476,7 @@ impl Fmi2Model for PlantFmu {
         let x = *self.plant.state();
         let ticks = point.time.ticks();
         let noise = &self.noise;
+        v.set_real3(&vars.attitude_true, [x[0], x[1], x[2]]);
         v.set_real3(
             &vars.attitude,
             with_noise(noise, ticks, 0, [x[0], x[1], x[2]]),
