@@ -36,6 +36,8 @@ REF_SIGNALS = [f"{a}_ref" for a in ANGLES] + [
     f"{a}_ref_d{k}" for k in (1, 2, 3) for a in ANGLES
 ]
 MEASURED = ANGLES + [f"omega_{x}" for x in XYZ] + [f"tau_{x}" for x in XYZ]
+#: The plant's attitude without its sensor noise: what the tracking errors are judged on.
+TRUE_ANGLES = [f"{a}_true" for a in ANGLES]
 TRUTH = (
     [f"f1_{x}" for x in XYZ]
     + [f"f1_d1_{x}" for x in XYZ]
@@ -143,10 +145,12 @@ class Result:
     wall_time: float
     diverged_at: float | None = None
     meta: dict = field(default_factory=dict)
+    attitude: np.ndarray | None = None  # TRUE_ANGLES (plant outputs, no sensor noise)
 
     def error_deg(self) -> np.ndarray:
-        """Tracking errors x1d - x1 (deg), columns roll, pitch, yaw."""
-        return np.rad2deg(self.ref[:, 0:3] - self.measured[:, 0:3])
+        """Tracking errors x1d - x1 (deg) of the true attitude, columns roll, pitch, yaw."""
+        x1 = self.measured[:, 0:3] if self.attitude is None else self.attitude
+        return np.rad2deg(self.ref[:, 0:3] - x1)
 
     def rms_deg(self, t0: float = 40.0, t1: float = 50.0) -> np.ndarray:
         """RMS per channel over [t0, t1]; NaN when the run stopped before the window."""
@@ -204,6 +208,7 @@ def run_closed_loop(
         read_ref = ref.reader(REF_SIGNALS)
         read_meas = plt.reader(MEASURED)
         read_truth = plt.reader(TRUTH)
+        read_attitude = plt.reader(TRUE_ANGLES)
         write_ctl = ctl.writer(MEASURED + REF_SIGNALS)
         read_u = ctl.reader(COMMANDS)
         read_est = ctl.reader(ESTIMATES)
@@ -213,7 +218,8 @@ def run_closed_loop(
 
         rows = n_steps + 1
         out = {k: np.full((rows, len(v)), np.nan) for k, v in
-               (("ref", REF_SIGNALS), ("meas", MEASURED), ("truth", TRUTH), ("est", ESTIMATES), ("u", COMMANDS))}
+               (("ref", REF_SIGNALS), ("meas", MEASURED), ("truth", TRUTH), ("est", ESTIMATES), ("u", COMMANDS),
+                ("att", TRUE_ANGLES))}
         times = np.arange(rows) * step
         diverged = None
         stop_reason = None
@@ -235,9 +241,10 @@ def run_closed_loop(
                 write_u(u)
                 write_ctl(np.concatenate([noisy, r]))
             out["ref"][k], out["meas"][k], out["truth"][k] = r, m, read_truth()
+            out["att"][k] = x1 = read_attitude()
             out["est"][k] = read_est() if order == "gauss-seidel" else out["est"][k - 1] if k else read_est()
             out["u"][k] = u
-            err = np.rad2deg(np.abs(r[0:3] - m[0:3]))
+            err = np.rad2deg(np.abs(r[0:3] - x1))
             if not np.all(np.isfinite(m)) or np.any(err > divergence_deg):
                 diverged = t
                 stop_reason = (f"non-finite plant output at t = {t:g} s" if not np.all(np.isfinite(m))
@@ -267,6 +274,7 @@ def run_closed_loop(
             truth=out["truth"][:n],
             estimates=out["est"][:n],
             command=out["u"][:n],
+            attitude=out["att"][:n],
             wall_time=wall,
             diverged_at=diverged,
             meta={"step": step, "order": order, "noise": noise, "controller": dict(controller or {}),
