@@ -27,12 +27,14 @@ class Requirement:
     required: bool
     #: Outputs only: the inputs it may depend on directly; () means none ("dependencies=''").
     may_depend_on: tuple[str, ...] | None = None
+    type: str = "Real"
 
 
 INPUTS = "Inputs"
 MEASURED = "Measured outputs"
 TRUTH = "Truth outputs (optional)"
 PARAMETERS = "Parameters the tools read (optional)"
+ENVIRONMENT = "Sensor noise and gusts (optional)"
 
 _U = tuple(f"u_{x}" for x in XYZ)
 _D = tuple(f"d_tau_{x}" for x in XYZ)
@@ -43,6 +45,7 @@ REQUIREMENTS: tuple[Requirement, ...] = (
     *(Requirement(a, "output", "rad", MEASURED, True, ()) for a in ANGLES),
     *(Requirement(f"omega_{x}", "output", "rad/s", MEASURED, True, ()) for x in XYZ),
     *(Requirement(f"tau_{x}", "output", "N.m", MEASURED, True, ()) for x in XYZ),
+    *(Requirement(f"{a}_true", "output", "rad", TRUTH, False, ()) for a in ANGLES),
     *(Requirement(f"f1_{x}", "output", "rad/s", TRUTH, False, _U + _D) for x in XYZ),
     *(Requirement(f"f1_d1_{x}", "output", "rad/s2", TRUTH, False, _U + _D) for x in XYZ),
     *(Requirement(f"f1_d2_{x}", "output", "rad/s3", TRUTH, False, _U + _D) for x in XYZ),
@@ -54,11 +57,19 @@ REQUIREMENTS: tuple[Requirement, ...] = (
     Requirement("t_d", "parameter", "s", PARAMETERS, False),
     *(Requirement(f"{a}_0", "parameter", "rad", PARAMETERS, False) for a in ANGLES),
     *(Requirement(f"omega_{x}_0", "parameter", "rad/s", PARAMETERS, False) for x in XYZ),
+    Requirement("noise.angle_std", "parameter", "rad", ENVIRONMENT, False),
+    Requirement("noise.rate_std", "parameter", "rad/s", ENVIRONMENT, False),
+    Requirement("noise.torque_std", "parameter", "N.m", ENVIRONMENT, False),
+    Requirement("noise.seed", "parameter", "", ENVIRONMENT, False, type="Integer"),
+    *(Requirement(f"gust.rms_{x}", "parameter", "N.m", ENVIRONMENT, False) for x in XYZ),
+    Requirement("gust.f_min", "parameter", "Hz", ENVIRONMENT, False),
+    Requirement("gust.f_max", "parameter", "Hz", ENVIRONMENT, False),
+    Requirement("gust.components", "parameter", "", ENVIRONMENT, False, type="Integer"),
+    Requirement("gust.seed", "parameter", "", ENVIRONMENT, False, type="Integer"),
 )
 BY_NAME = {r.name: r for r in REQUIREMENTS}
 REQUIRED_INPUTS = [r.name for r in REQUIREMENTS if r.required and r.causality == "input"]
 MEASURED_OUTPUTS = [r.name for r in REQUIREMENTS if r.section == MEASURED]
-TRUTH_OUTPUTS = [r.name for r in REQUIREMENTS if r.section == TRUTH]
 
 
 def where(section: str) -> str:
@@ -169,7 +180,7 @@ def check_model_description(md: ModelDescription) -> list[Finding]:
         INPUTS)
     for r in REQUIREMENTS:
         v = md.variables.get(r.name)
-        label = f"{r.causality} {r.name} [{r.unit}]"
+        label = f"{r.causality} {r.name} [{r.unit}]" if r.unit else f"{r.causality} {r.name} ({r.type})"
         if v is None:
             add(label, ["missing"] if r.required else [], r.section)
             if not r.required:
@@ -178,11 +189,11 @@ def check_model_description(md: ModelDescription) -> list[Finding]:
         problems = []
         if v.causality != r.causality:
             problems.append(f"causality is {v.causality!r}, not {r.causality!r}")
-        if v.type != "Real":
-            problems.append(f"type is {v.type}, not Real")
-        if v.unit != r.unit:
+        if v.type != r.type:
+            problems.append(f"type is {v.type}, not {r.type}")
+        if (v.unit or "") != r.unit:
             problems.append(f"unit is {v.unit!r}, not {r.unit!r}")
-        elif r.unit not in md.units:
+        elif r.unit and r.unit not in md.units:
             problems.append(f"unit {r.unit!r} is not declared in UnitDefinitions")
         if r.causality in ("input", "output") and v.variability != "continuous":
             problems.append(f"variability is {v.variability!r}, not 'continuous'")
@@ -193,6 +204,9 @@ def check_model_description(md: ModelDescription) -> list[Finding]:
                 problems.append("declares no start value")
             elif float(v.start) != 0.0:
                 problems.append(f"start is {v.start}, not 0 (a start value must change nothing)")
+        if r.section == ENVIRONMENT and r.name.split(".")[1].startswith(("rms", "angle", "rate", "torque")):
+            if v.start is None or float(v.start) != 0.0:
+                problems.append(f"start is {v.start}, not 0: noise and gusts are off by default")
         if r.causality == "output" and r.may_depend_on is not None:
             if r.name not in md.output_dependencies:
                 problems.append("not listed in ModelStructure/Outputs")
