@@ -269,18 +269,21 @@ impl System {
             let mut blocking = Vec::new();
             if vf.causality != Causality::Output {
                 blocking.push(format!(
-                    "starts at a {}, not an output",
+                    "starts at causality {}, not output",
                     vf.causality.as_str()
                 ));
             }
             if vt.causality != Causality::Input {
-                blocking.push(format!("ends at a {}, not an input", vt.causality.as_str()));
+                blocking.push(format!(
+                    "ends at causality {}, not input",
+                    vt.causality.as_str()
+                ));
             }
             if vf.var_type.storage() != vt.var_type.storage()
                 || vf.var_type.name() != vt.var_type.name()
             {
                 blocking.push(format!(
-                    "joins a {} to a {}",
+                    "joins type {} to type {}",
                     vf.var_type.name(),
                     vt.var_type.name()
                 ));
