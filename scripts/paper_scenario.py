@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
-"""The paper's Section 5 scenario, run through the three packaged FMUs with FMPy.
+"""The paper's Section 5 scenario, run through the three packaged FMUs.
 
-Couples AttitudeReference, HosmdoAttitudeController and QuadrotorAttitudePlant in the plain
-master loop of ``cosim.py`` (Gauss-Seidel: the controller's command at t_k is computed from
-the samples of t_k), with the paper's parameter set (the FMUs' defaults) and the disturbance
+Couples AttitudeReference, HosmdoAttitudeController and QuadrotorAttitudePlant in the
+Gauss-Seidel order of ``cosim.py`` (the controller's command at t_k is computed from the
+samples of t_k), run by the native master ``ssprun`` on the SSP (``--master fmpy``: by
+cosim.py's FMPy loop itself; both give the same numbers bit for bit), with the paper's parameter set (the FMUs' defaults) and the disturbance
 d_tau = (0.05, -0.05, 0.05) N m, for both controllers and every discretization, and
 
 * prints Table 2 beside the paper's values (RMS of the tracking errors over 40-50 s, deg);
@@ -26,14 +27,24 @@ import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import cosim  # noqa: E402
+import ssprun_master  # noqa: E402
 
 PAPER_PROPOSED = np.array([0.0024, 0.0010, 0.0015])
 PAPER_CMUDE = np.array([0.3338, 0.0947, 0.0793])
 CONTROLLERS = [("proposed (Eq. 30)", "proposed"), ("reduced (Eq. 41)", "reduced")]
 
 
-def run(mode: str, disc: str, step: float, noise: float, seed: int, progress: bool, plant=None):
+#: Which master runs the closed loop: "ssprun" (scripts/ssprun_master.py) or "fmpy" (cosim.py).
+MASTER = "ssprun"
+
+
+def run(mode: str, disc: str, step: float, noise: float, seed: int, progress: bool, plant=None,
+        tracking_only: bool = False):
     controller = {"mode": cosim.MODES[mode], "discretization": cosim.DISCRETIZATIONS[disc]}
+    if MASTER == "ssprun":
+        return ssprun_master.run_closed_loop(step=step, stop=50.0, controller=controller, plant=plant,
+                                             noise=noise, seed=seed, progress=progress,
+                                             tracking_only=tracking_only)
     return cosim.run_closed_loop(step=step, stop=50.0, controller=controller, plant=plant,
                                  noise=noise, seed=seed, progress=progress)
 
@@ -158,7 +169,7 @@ def euler_reproduction(progress: bool, runs: int = 5) -> None:
           "with theta_0 perturbed by k * 1e-9 rad")
     rows = []
     for k in range(runs):
-        r = run("proposed", "euler", 1e-4, 0.0, 1, progress, plant={"theta_0": k * 1e-9})
+        r = run("proposed", "euler", 1e-4, 0.0, 1, progress, plant={"theta_0": k * 1e-9}, tracking_only=True)
         rows.append(r.rms_deg())
         print(f"  theta_0 = {k}e-9 rad: {fmt(rows[-1])}   ({r.wall_time:.1f} s)", flush=True)
     rows = np.array(rows)
@@ -179,7 +190,11 @@ def main() -> None:
     ap.add_argument("--out", type=pathlib.Path, default=cosim.ROOT / "out", help="folder for the figures")
     ap.add_argument("--no-reproduction", action="store_true",
                     help="skip the five explicit-Euler runs at 0.1 ms (about 2 minutes)")
+    ap.add_argument("--master", choices=["ssprun", "fmpy"], default="ssprun",
+                    help="ssprun (native, default) or fmpy (cosim.py's loop); the same numbers")
     args = ap.parse_args()
+    global MASTER
+    MASTER = args.master
 
     results = {}
     for label, mode in CONTROLLERS:

@@ -43,6 +43,17 @@ def binary(prefer: str = "release") -> pathlib.Path:
     sys.exit("ssprun is not built: run `cargo build --release -p ssprun` first")
 
 
+def read_csv(path: pathlib.Path) -> np.ndarray:
+    """ssprun's CSV as one float array (rows: communication points; column 0: time)."""
+    import pyarrow as pa
+    import pyarrow.csv as pc
+
+    with open(path) as f:
+        names = f.readline().strip().split(",")
+    table = pc.read_csv(path, convert_options=pc.ConvertOptions(column_types={n: pa.float64() for n in names}))
+    return np.column_stack([c.to_numpy() for c in table.columns]) if table.num_rows else np.empty((0, len(names)))
+
+
 def _text(value: float | int) -> str:
     """Integers as they are, floats in the shortest form that reads back to the same double."""
     return str(int(value)) if isinstance(value, (int, np.integer)) else repr(float(value))
@@ -80,7 +91,7 @@ def run_closed_loop(step: float = 1e-3, stop: float = 50.0, *, tracking_only: bo
         proc = subprocess.run(cmd, stderr=None if progress else subprocess.PIPE, text=True)
         if proc.returncode not in (0, 4) or not csv.exists():
             sys.exit(f"ssprun failed ({proc.returncode}): {proc.stderr or ''}")
-        data = np.loadtxt(csv, delimiter=",", skiprows=1, ndmin=2)
+        data = read_csv(csv)
         wall = wallclock.perf_counter() - started
     stop_reason = None
     if proc.returncode == 4:  # an FMU refused a call (the plant at gimbal lock): rows up to it

@@ -288,6 +288,9 @@ impl System {
                     vt.var_type.name()
                 ));
             }
+            if vf.var_type.storage() == Storage::String {
+                blocking.push("joins Strings, which ssprun does not exchange".to_string());
+            }
             for m in blocking {
                 self.finding(to_name.clone(), format!("{label} {m}"), true);
             }

@@ -58,7 +58,7 @@ def test_jacobi_is_the_plain_jacobi_loop_bit_for_bit(bound, tmp_path, monkeypatc
     subprocess.run([str(ssprun_master.binary("debug")), "run", str(ssprun_master.SSP), "--stop", str(STOP),
                     "--algorithm", "jacobi", "--signals", ",".join(names), "--output", str(csv), "--quiet"],
                    check=True)
-    data = np.loadtxt(csv, delimiter=",", skiprows=1)
+    data = ssprun_master.read_csv(csv)
     assert len(data) == len(loop.time) == int(round(STOP / 1e-3)) + 1
     assert np.array_equal(data[:, 0], loop.time)
     for i, name in enumerate(names):
