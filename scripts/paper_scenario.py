@@ -27,6 +27,7 @@ import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import cosim  # noqa: E402
+import plant_contract  # noqa: E402
 import ssprun_master  # noqa: E402
 
 PAPER_PROPOSED = np.array([0.0024, 0.0010, 0.0015])
@@ -36,6 +37,8 @@ CONTROLLERS = [("proposed (Eq. 30)", "proposed"), ("reduced (Eq. 41)", "reduced"
 
 #: Which master runs the closed loop: "ssprun" (scripts/ssprun_master.py) or "fmpy" (cosim.py).
 MASTER = "ssprun"
+#: The plant FMU (None: ours); --plant runs any plant that keeps docs/plant-contract.md.
+PLANT_FMU = None
 
 
 def run(mode: str, disc: str, step: float, noise: float, seed: int, progress: bool, plant=None,
@@ -44,9 +47,9 @@ def run(mode: str, disc: str, step: float, noise: float, seed: int, progress: bo
     if MASTER == "ssprun":
         return ssprun_master.run_closed_loop(step=step, stop=50.0, controller=controller, plant=plant,
                                              noise=noise, seed=seed, progress=progress,
-                                             tracking_only=tracking_only)
+                                             tracking_only=tracking_only, plant_fmu=PLANT_FMU)
     return cosim.run_closed_loop(step=step, stop=50.0, controller=controller, plant=plant,
-                                 noise=noise, seed=seed, progress=progress)
+                                 noise=noise, seed=seed, progress=progress, plant_fmu=PLANT_FMU)
 
 
 def fmt(x: np.ndarray) -> str:
@@ -80,6 +83,9 @@ def print_table2(results: dict, step: float, noise: float) -> None:
 def observer_table(r: cosim.Result) -> None:
     sel = (r.time >= 40.0 - 1e-9) & (r.time <= 50.0 + 1e-9)
     print()
+    if r.meta.get("missing_truth"):
+        print(f"Observer accuracy: skipped, the plant has no truth outputs {', '.join(r.meta['missing_truth'])}")
+        return
     print("Observer accuracy, proposed controller, default discretization, 40-50 s:")
     print("RMS(estimate - truth) / RMS(truth), same instants t_k, roll / pitch / yaw")
     pairs = [("f1", "f1_hat", "f1"), ("f1'", "f1_d1_hat", "f1_d1"), ("f1''", "f1_d2_hat", "f1_d2"),
@@ -138,6 +144,9 @@ def figures(results: dict, out: pathlib.Path) -> list[pathlib.Path]:
                  (8, "f2_hat", "f2", "N m", "f2 (lumped torque disturbance)"),
                  (9, "f2_d1_hat", "f2_d1", "N m/s", "f2'"),
                  (10, "f3_hat", "f3", "N m", "f3 (actuator delay; not tracked with the paper's gains)")]
+    if r.meta.get("missing_truth"):
+        print("Figs. 5-10 skipped: the plant has no truth outputs to compare the estimates with", file=sys.stderr)
+        estimates = []
     for num, est, true, unit, title in estimates:
         fig, axes = plt.subplots(3, 2, figsize=(11, 8), sharex=True)
         for i, (ax_name, x) in enumerate(zip(cosim.AXES, cosim.XYZ)):
@@ -190,11 +199,16 @@ def main() -> None:
     ap.add_argument("--out", type=pathlib.Path, default=cosim.ROOT / "out", help="folder for the figures")
     ap.add_argument("--no-reproduction", action="store_true",
                     help="skip the five explicit-Euler runs at 0.1 ms (about 2 minutes)")
+    ap.add_argument("--plant", type=pathlib.Path, metavar="PLANT.fmu",
+                    help="run this plant instead of ours (docs/plant-contract.md)")
     ap.add_argument("--master", choices=["ssprun", "fmpy"], default="ssprun",
                     help="ssprun (native, default) or fmpy (cosim.py's loop); the same numbers")
     args = ap.parse_args()
-    global MASTER
+    global MASTER, PLANT_FMU
     MASTER = args.master
+    PLANT_FMU = args.plant
+    if args.plant:
+        print(f"plant: {args.plant}")
 
     results = {}
     for label, mode in CONTROLLERS:
@@ -204,7 +218,10 @@ def main() -> None:
             print(f"  done in {results[(mode, disc)].wall_time:.1f} s", file=sys.stderr, flush=True)
     print_table2(results, args.step, args.noise)
     observer_table(results[("proposed", "implicit")])
-    if not args.no_reproduction and args.noise == 0.0:
+    perturbable = args.plant is None or "theta_0" in plant_contract.ModelDescription.of_fmu(args.plant).variables
+    if not args.no_reproduction and args.noise == 0.0 and not perturbable:
+        print("\nThe explicit-Euler reproduction is skipped: the plant has no theta_0 to perturb")
+    elif not args.no_reproduction and args.noise == 0.0:
         euler_reproduction(progress=True)
     print()
     for p in figures(results, args.out):

@@ -95,6 +95,7 @@ class ModelDescription:
 
     model_name: str
     guid: str
+    generation_tool: str
     model_identifier: str | None
     variables: dict[str, Variable]
     #: Output name -> the names it depends on directly; None when the attribute is absent
@@ -139,6 +140,7 @@ class ModelDescription:
         return cls(
             model_name=root.get("modelName", "?"),
             guid=root.get("guid", ""),
+            generation_tool=root.get("generationTool", ""),
             model_identifier=cs.get("modelIdentifier") if cs is not None else None,
             variables=variables,
             output_dependencies=deps,

@@ -279,3 +279,15 @@ def test_the_cosim_command_takes_a_plant(python_plant, capsys):
     assert f"plant: {python_plant}" in out
     assert "bound after initialization: plant.d_tau_x = 0.05, plant.d_tau_y = -0.05, plant.d_tau_z = 0.05" in out
     assert "the plant has no truth outputs" in out
+
+
+def test_the_main_jobs_native_master_runs_a_swapped_plant_as_cosim_does(python_plant):
+    # The main job (paper_scenario.py --plant) runs through ssprun; a PythonFMU plant needs the
+    # interpreter preloaded there, which ssprun_master does. Same trajectory as cosim.py's loop.
+    import ssprun_master
+
+    ours = ssprun_master.run_closed_loop(stop=2.0, plant_fmu=python_plant)
+    theirs = cosim.run_closed_loop(stop=2.0, plant_fmu=python_plant)
+    assert ours.diverged_at is None and theirs.diverged_at is None
+    assert np.array_equal(ours.measured, theirs.measured) and np.array_equal(ours.command, theirs.command)
+    assert np.all(np.isnan(ours.truth)) and set(ours.meta["missing_truth"]) == set(cosim.TRUTH)
