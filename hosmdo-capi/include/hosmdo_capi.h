@@ -166,6 +166,30 @@ typedef struct {
 } hosmdo_params_t;
 
 /**
+ * How `hosmdo_apply_gain_rule` chooses an axis's betas: one of the `HOSMDO_GAIN_RULE_*` values.
+ */
+typedef int32_t HosmdoGainRule;
+
+/**
+ * The bounds L that size one axis's observers from their disturbance: HOSMDO1 on |f1'''|
+ * (rad/s^4), HOSMDO2 on |f2''| and HOSMDO3 on |f3''| (N m/s^2); each 1e-6 to 9e5.
+ */
+typedef struct {
+    /**
+     * HOSMDO1's bound.
+     */
+    double hosmdo1;
+    /**
+     * HOSMDO2's bound.
+     */
+    double hosmdo2;
+    /**
+     * HOSMDO3's bound.
+     */
+    double hosmdo3;
+} HosmdoDerivativeBounds;
+
+/**
  * The desired angle of one channel and its first three time derivatives.
  */
 typedef struct {
@@ -392,6 +416,17 @@ typedef struct {
  */
 #define HOSMDO_DISCRETIZATION_EULER 2
 
+/**
+ * Levant's coefficients scaled by the bounds: beta_i = lambda_i L^((i + 1) / (n + 1)), with
+ * lambda = (3, 4.16, 3.06, 1.1) for HOSMDO1 and (2, 2.12, 1.1) for HOSMDO2 and HOSMDO3.
+ */
+#define HOSMDO_GAIN_RULE_LEVANT 0
+
+/**
+ * The axis's betas as the coefficients, scaled the same way (bounds of 1 keep them).
+ */
+#define HOSMDO_GAIN_RULE_SCALED 1
+
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
@@ -430,6 +465,18 @@ hosmdo_status_t hosmdo_params_default(hosmdo_params_t *params);
  */
 hosmdo_status_t hosmdo_params_validate(const hosmdo_params_t *params,
                                        const char **bad_field);
+
+/**
+ * Replaces the betas of `params->axes[axis]` (0 roll, 1 pitch, 2 yaw) by those `rule` gives
+ * for `*bounds`: the controller FMU's `gain_rule` `levant` or `scaled`, bit for bit.
+ * `HOSMDO_ERR_INVALID_PARAMETER`, with `*params` unchanged, for an axis above 2, an unknown
+ * rule, a bound outside 1e-6 to 9e5 (or not finite) or, with `HOSMDO_GAIN_RULE_SCALED`, a
+ * resulting beta outside 1e-6 to 1e6.
+ */
+hosmdo_status_t hosmdo_apply_gain_rule(hosmdo_params_t *params,
+                                       uint32_t axis,
+                                       HosmdoGainRule rule,
+                                       const HosmdoDerivativeBounds *bounds);
 
 /**
  * The smallest `delay_capacity` that cannot overflow with steps no shorter than

@@ -40,7 +40,8 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use hosmdo_control::{
     AxisParams, AxisReference, CommandSample, ControlError, ControlMode, ControllerOutputs,
-    ControllerParams, Discretization, FeedbackGains, HosmdoGains, Sample, TorqueSource,
+    ControllerParams, DerivativeBounds, Discretization, FeedbackGains, GainRule, HosmdoGains,
+    Sample, TorqueSource,
 };
 
 use state::Block;
@@ -117,6 +118,14 @@ pub const HOSMDO_DISCRETIZATION_TAYLOR: HosmdoDiscretization = 1;
 /// Explicit Euler, as in the paper.
 pub const HOSMDO_DISCRETIZATION_EULER: HosmdoDiscretization = 2;
 
+/// How `hosmdo_apply_gain_rule` chooses an axis's betas: one of the `HOSMDO_GAIN_RULE_*` values.
+pub type HosmdoGainRule = i32;
+/// Levant's coefficients scaled by the bounds: beta_i = lambda_i L^((i + 1) / (n + 1)), with
+/// lambda = (3, 4.16, 3.06, 1.1) for HOSMDO1 and (2, 2.12, 1.1) for HOSMDO2 and HOSMDO3.
+pub const HOSMDO_GAIN_RULE_LEVANT: HosmdoGainRule = 0;
+/// The axis's betas as the coefficients, scaled the same way (bounds of 1 keep them).
+pub const HOSMDO_GAIN_RULE_SCALED: HosmdoGainRule = 1;
+
 // ---------------------------------------------------------------------------------------------
 // Sizes and versions
 
@@ -162,6 +171,19 @@ pub struct HosmdoAxisParams {
     pub hosmdo2_beta: [f64; 3],
     /// HOSMDO3 (f3, order 2) gains beta0 .. beta2 (dimensionless), each > 0.
     pub hosmdo3_beta: [f64; 3],
+}
+
+/// The bounds L that size one axis's observers from their disturbance: HOSMDO1 on |f1'''|
+/// (rad/s^4), HOSMDO2 on |f2''| and HOSMDO3 on |f3''| (N m/s^2); each 1e-6 to 9e5.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HosmdoDerivativeBounds {
+    /// HOSMDO1's bound.
+    pub hosmdo1: f64,
+    /// HOSMDO2's bound.
+    pub hosmdo2: f64,
+    /// HOSMDO3's bound.
+    pub hosmdo3: f64,
 }
 
 /// Everything the controller is designed on. Fill it with `hosmdo_params_default` (the
@@ -612,6 +634,45 @@ pub unsafe extern "C" fn hosmdo_params_validate(
             unsafe { write_out(bad_field, field) };
         }
         result
+    })
+}
+
+/// Replaces the betas of `params->axes[axis]` (0 roll, 1 pitch, 2 yaw) by those `rule` gives
+/// for `*bounds`: the controller FMU's `gain_rule` `levant` or `scaled`, bit for bit.
+/// `HOSMDO_ERR_INVALID_PARAMETER`, with `*params` unchanged, for an axis above 2, an unknown
+/// rule, a bound outside 1e-6 to 9e5 (or not finite) or, with `HOSMDO_GAIN_RULE_SCALED`, a
+/// resulting beta outside 1e-6 to 1e6.
+#[no_mangle]
+pub unsafe extern "C" fn hosmdo_apply_gain_rule(
+    params: *mut HosmdoParams,
+    axis: u32,
+    rule: HosmdoGainRule,
+    bounds: *const HosmdoDerivativeBounds,
+) -> HosmdoStatus {
+    guard(|| {
+        check_out(params)?;
+        // SAFETY: read_arg checks NULL and alignment; params was checked as well.
+        let (mut p, b) = unsafe { (read_arg(params.cast_const())?, read_arg(bounds)?) };
+        let rule = match rule {
+            HOSMDO_GAIN_RULE_LEVANT => GainRule::Levant,
+            HOSMDO_GAIN_RULE_SCALED => GainRule::Scaled,
+            _ => return Err(HOSMDO_ERR_INVALID_PARAMETER),
+        };
+        let index = usize::try_from(axis).map_err(|_| HOSMDO_ERR_INVALID_PARAMETER)?;
+        let slot = p.axes.get_mut(index).ok_or(HOSMDO_ERR_INVALID_PARAMETER)?;
+        let bounds = DerivativeBounds {
+            hosmdo1: b.hosmdo1,
+            hosmdo2: b.hosmdo2,
+            hosmdo3: b.hosmdo3,
+        };
+        let ruled = slot
+            .to_core()
+            .with_gain_rule(rule, &bounds, index)
+            .map_err(status_of)?;
+        *slot = HosmdoAxisParams::from_core(&ruled);
+        // SAFETY: checked; writable by the caller's contract.
+        unsafe { write_out(params, p) };
+        Ok(())
     })
 }
 

@@ -379,3 +379,61 @@ fn errors_leave_the_state_unchanged() {
         assert_eq!(hosmdo_time(a.ptr(), &mut t), HOSMDO_ERR_NOT_INITIALIZED);
     }
 }
+
+#[test]
+fn the_gain_rule_gives_the_cores_betas_and_refuses_by_status() {
+    let bounds = HosmdoDerivativeBounds {
+        hosmdo1: 2.0,
+        hosmdo2: 95.0,
+        hosmdo3: 0.5,
+    };
+    let core_bounds = DerivativeBounds {
+        hosmdo1: 2.0,
+        hosmdo2: 95.0,
+        hosmdo3: 0.5,
+    };
+    for (rule, core_rule) in [
+        (HOSMDO_GAIN_RULE_LEVANT, GainRule::Levant),
+        (HOSMDO_GAIN_RULE_SCALED, GainRule::Scaled),
+    ] {
+        let mut p = HosmdoParams::paper();
+        // SAFETY: valid pointers.
+        assert_eq!(
+            unsafe { hosmdo_apply_gain_rule(&mut p, 1, rule, &bounds) },
+            HOSMDO_OK
+        );
+        let want = AxisParams::PAPER
+            .with_gain_rule(core_rule, &core_bounds, 1)
+            .unwrap();
+        assert_eq!(p.axes[1], HosmdoAxisParams::from_core(&want));
+        assert_eq!(
+            p.axes[0],
+            HosmdoParams::paper().axes[0],
+            "other axes untouched"
+        );
+    }
+    let paper = HosmdoParams::paper();
+    let mut p = paper;
+    let too_small = HosmdoDerivativeBounds {
+        hosmdo3: 1e-6,
+        ..bounds
+    };
+    // SAFETY: valid pointers, or NULL on purpose.
+    unsafe {
+        for (axis, rule, b) in [
+            (3, HOSMDO_GAIN_RULE_LEVANT, &bounds),
+            (0, 7, &bounds),
+            (0, HOSMDO_GAIN_RULE_SCALED, &too_small),
+        ] {
+            assert_eq!(
+                hosmdo_apply_gain_rule(&mut p, axis, rule, b),
+                HOSMDO_ERR_INVALID_PARAMETER
+            );
+        }
+        assert_eq!(
+            hosmdo_apply_gain_rule(&mut p, 0, HOSMDO_GAIN_RULE_LEVANT, ptr::null()),
+            HOSMDO_ERR_NULL_POINTER
+        );
+    }
+    assert_eq!(p, paper, "a refused call changed the parameters");
+}
