@@ -182,3 +182,30 @@ def test_controller_noise_preset_beats_table1_under_noise():
     paper, preset = rms({}), rms(tune.read_ssv(PRESETS / "noise.ssv"))
     print(f"RMS 5-10 s under noise: Table 1 {paper}, noise.ssv {preset}")
     assert np.all(paper / preset > 4.0), paper / preset
+
+
+def test_plant_environment_is_the_same_in_another_master(all_fmus):
+    # The suite's own ctypes binding (no FMPy), noise and gusts on, against the FMPy run.
+    from fmi2_ctypes import Fmi2Binary
+
+    plant = all_fmus["QuadrotorAttitudePlant"]
+    var = {n: plant.model.by_name(n) for n in cosim.MEASURED + cosim.TRUTH + cosim.TRUE_ANGLES}
+    on = {**NOISE, **GUST, "noise.seed": 3}
+    inst = Fmi2Binary(plant.dir).instance("ctypes master")
+    try:
+        assert inst.setup(0.0, 0.3) == 0
+        assert inst.set_values({plant.model.by_name(n): v for n, v in on.items()}) == 0
+        assert inst.enter() == 0 and inst.exit() == 0
+        u = [plant.model.by_name(n).vr for n in cosim.COMMANDS]
+        rows = []
+        for k in range(301):
+            st, row = inst.get_real([v.vr for v in var.values()])
+            assert st == 0
+            rows.append(row)
+            if k < 300:
+                assert inst.set_real(u, [0.01, -0.02, 0.005]) == 0
+                assert inst.do_step(k * 1e-3, 1e-3) == 0
+    finally:
+        inst.terminate()
+        inst.free()
+    assert np.array_equal(bits(np.array(rows)), bits(open_loop(on, 300)))
