@@ -11,7 +11,9 @@ d_tau = (0.05, -0.05, 0.05) N m, for both controllers and every discretization, 
   runs with theta_0 perturbed by 1e-9 rad, since explicit Euler is chaotic at that level);
 * prints how well the observers track the true disturbances the plant reports;
 * writes figures like the paper's: the reference (Fig. 3), the tracking errors of both
-  controllers (Fig. 4), each estimate with its true value and the estimation error (Figs. 5-10).
+  controllers (Fig. 4), each estimate with its true value and the estimation error (Figs. 5-10);
+* prints a second table: each controller preset of presets/controller (docs/presets.md) in the
+  paper's scenario without noise, with the plant's sensor noise and with its gusts.
 
 ``--noise SIGMA`` adds seeded Gaussian noise to what the controller measures (angles SIGMA rad,
 rates 10 SIGMA rad/s, torques SIGMA N m).
@@ -26,6 +28,7 @@ import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import cosim  # noqa: E402
+import tune  # noqa: E402
 
 PAPER_PROPOSED = np.array([0.0024, 0.0010, 0.0015])
 PAPER_CMUDE = np.array([0.3338, 0.0947, 0.0793])
@@ -170,6 +173,32 @@ def euler_reproduction(progress: bool, runs: int = 5) -> None:
           f"median at or below the paper: {bool(np.all(med <= PAPER_PROPOSED))}")
 
 
+#: The conditions of the presets' table: plant parameters on top of the paper's scenario.
+CONDITIONS = [
+    ("no noise", {}),
+    ("noise", {"noise.angle_std": 1e-4, "noise.rate_std": 1e-3, "noise.torque_std": 1e-4}),
+    ("gusts", {f"gust.rms_{x}": 0.03 for x in cosim.XYZ}),
+]
+
+
+def preset_table() -> None:
+    """Every preset in every condition: RMS 40-50 s (deg), roll / pitch / yaw."""
+    presets = sorted((cosim.ROOT / "presets" / "controller").glob("*.ssv"))
+    print()
+    print("Presets (presets/controller, docs/presets.md): RMS of the tracking errors over 40-50 s (deg), 1 ms, "
+          "implicit; noise 1e-4 rad, 1e-3 rad/s, 1e-4 N m; gusts 0.03 N m RMS over 0.1-2 Hz")
+    print(f"{'preset':10s} {'condition':10s} {'roll':>10s}  {'pitch':>10s}  {'yaw':>10s}")
+    for path in presets:
+        controller = tune.read_ssv(path)
+        for label, plant in CONDITIONS:
+            print(f"running preset {path.stem}, {label} ...", file=sys.stderr, flush=True)
+            r = cosim.run_closed_loop(controller=controller, plant=plant)
+            note = f"  DIVERGED at t = {r.diverged_at:.3f} s" if r.diverged_at is not None else ""
+            if label == "no noise" and r.diverged_at is None:
+                note = f"  within Table 2 / 10: {bool(np.all(r.rms_deg() <= PAPER_PROPOSED / 10))}"
+            print(f"{path.stem:10s} {label:10s} {fmt(r.rms_deg())}{note}", flush=True)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--step", type=float, default=1e-3, help="communication step (s), default 1 ms")
@@ -179,6 +208,8 @@ def main() -> None:
     ap.add_argument("--out", type=pathlib.Path, default=cosim.ROOT / "out", help="folder for the figures")
     ap.add_argument("--no-reproduction", action="store_true",
                     help="skip the five explicit-Euler runs at 0.1 ms (about 2 minutes)")
+    ap.add_argument("--no-presets", action="store_true",
+                    help="skip the presets' table (nine runs, about 3 minutes)")
     args = ap.parse_args()
 
     results = {}
@@ -191,6 +222,8 @@ def main() -> None:
     observer_table(results[("proposed", "implicit")])
     if not args.no_reproduction and args.noise == 0.0:
         euler_reproduction(progress=True)
+    if not args.no_presets:
+        preset_table()
     print()
     for p in figures(results, args.out):
         print(f"wrote {p}")
