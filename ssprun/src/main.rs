@@ -58,9 +58,10 @@ struct RunArgs {
     start: Option<f64>,
     #[arg(long, value_enum, default_value = "gauss-seidel")]
     algorithm: AlgorithmArg,
-    /// Extra parameter set applied after the SSP's (names COMPONENT.VARIABLE); repeatable.
-    #[arg(long = "ssv", value_name = "FILE")]
-    ssv: Vec<PathBuf>,
+    /// Extra parameter set applied after the SSP's: FILE (names COMPONENT.VARIABLE) or
+    /// COMPONENT=FILE (names as in that component's FMU); repeatable.
+    #[arg(long = "ssv", value_name = "[COMPONENT=]FILE")]
+    ssv: Vec<String>,
     /// Override a binding: COMPONENT.VARIABLE=VALUE, Enumerations by item name; repeatable.
     #[arg(long = "set", value_name = "C.V=VALUE")]
     set: Vec<String>,

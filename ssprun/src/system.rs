@@ -87,8 +87,10 @@ pub struct System {
 
 impl System {
     /// Reads the SSP or SSD, unpacks every FMU and resolves connections and bindings, then
-    /// the extra `.ssv` files (system-level names) and `--set COMPONENT.VARIABLE=VALUE`.
-    pub fn load(path: &Path, extra_ssv: &[PathBuf], sets: &[String]) -> Result<System, Error> {
+    /// the extra `.ssv` files and `--set COMPONENT.VARIABLE=VALUE`. An extra set is
+    /// `FILE` (system level: names `component.variable`) or `COMPONENT=FILE` (bound to that
+    /// component: names as in its FMU).
+    pub fn load(path: &Path, extra_ssv: &[String], sets: &[String]) -> Result<System, Error> {
         let structure = SystemStructure::open(path)?;
         let mut components = Vec::new();
         for decl in &structure.components {
@@ -131,9 +133,19 @@ impl System {
                 }
             }
         }
-        for path in extra_ssv {
-            let set = read_ssv_file(path)?;
-            system.bind_system_set(&set);
+        for arg in extra_ssv {
+            let target = arg
+                .split_once('=')
+                .and_then(|(c, file)| Some((system.component_index(c)?, file)));
+            match target {
+                Some((ci, file)) => {
+                    let set = read_ssv_file(Path::new(file))?;
+                    for p in &set.parameters {
+                        system.bind(ci, &p.name, &p.value, &set.origin);
+                    }
+                }
+                None => system.bind_system_set(&read_ssv_file(Path::new(arg))?),
+            }
         }
         for s in sets {
             system.apply_set(s)?;

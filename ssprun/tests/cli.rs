@@ -279,3 +279,70 @@ fn info_lists_variables_enumeration_items_connections_and_bindings() {
         "{u_x}"
     );
 }
+
+#[test]
+fn an_extra_parameter_set_binds_at_system_or_component_level() {
+    let dir = tempfile::tempdir().unwrap();
+    let ssp = ssp_path();
+    let ssv = |name: &str, params: &str| {
+        let path = dir.path().join(name);
+        let text = format!(
+            r#"<?xml version="1.0" encoding="UTF-8"?>
+<ssv:ParameterSet xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0" name="{name}">
+  <ssv:Parameters>{params}</ssv:Parameters>
+</ssv:ParameterSet>"#
+        );
+        std::fs::write(&path, text).unwrap();
+        path.to_str().unwrap().to_string()
+    };
+    let theta = |prefix: &str| {
+        format!(r#"<ssv:Parameter name="{prefix}theta_0"><ssv:Real value="0.1"/></ssv:Parameter>"#)
+    };
+    let system_level = ssv("system.ssv", &theta("plant."));
+    let component_level = format!("plant={}", ssv("plant.ssv", &theta("")));
+    let run = |extra: &[&str]| {
+        let path = dir.path().join("out.csv");
+        let mut args = vec![
+            "run",
+            ssp.to_str().unwrap(),
+            "--stop",
+            "0.1",
+            "--signals",
+            "plant.theta,controller.u_y",
+            "--output",
+            path.to_str().unwrap(),
+            "--quiet",
+        ];
+        args.extend_from_slice(extra);
+        let out = ssprun(&args);
+        assert!(out.status.success(), "{}", stderr(&out));
+        csv(&path)
+    };
+    let by_set = run(&["--set", "plant.theta_0=0.1"]);
+    assert_ne!(by_set, run(&[]));
+    assert_eq!(by_set, run(&["--ssv", &system_level]));
+    assert_eq!(by_set, run(&["--ssv", &component_level]));
+
+    let missing = format!(
+        "plant={}",
+        ssv(
+            "bad.ssv",
+            r#"<ssv:Parameter name="mass"><ssv:Real value="1"/></ssv:Parameter>"#
+        )
+    );
+    let out = ssprun(&[
+        "run",
+        ssp.to_str().unwrap(),
+        "--ssv",
+        &missing,
+        "--stop",
+        "0.1",
+    ]);
+    assert_eq!(out.status.code(), Some(3), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("plant.mass: bound by ")
+            && stderr(&out).contains("QuadrotorAttitudePlant has no such variable"),
+        "{}",
+        stderr(&out)
+    );
+}
