@@ -58,6 +58,32 @@ const UNITS: &[UnitDef] = &[
         display: None,
     },
     UnitDef {
+        name: "N",
+        base: &[("kg", 1), ("m", 1), ("s", -2)],
+        display: None,
+    },
+    UnitDef {
+        name: "kg",
+        base: &[("kg", 1)],
+        display: None,
+    },
+    UnitDef {
+        name: "m",
+        base: &[("m", 1)],
+        display: None,
+    },
+    // Rotor coefficients: thrust k_F w^2 and drag k_M w^2 with w in rad/s.
+    UnitDef {
+        name: "N.s2/rad2",
+        base: &[("kg", 1), ("m", 1), ("rad", -2)],
+        display: None,
+    },
+    UnitDef {
+        name: "N.m.s2/rad2",
+        base: &[("kg", 1), ("m", 2), ("rad", -2)],
+        display: None,
+    },
+    UnitDef {
         name: "s",
         base: &[("s", 1)],
         display: None,

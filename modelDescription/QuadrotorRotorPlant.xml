@@ -1,0 +1,364 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="QuadrotorRotorPlant" guid="{fedf5cba-6cef-50ec-bb89-0c0d114718a4}" description="Quadrotor attitude dynamics at rotor level: X mixing with saturation priorities, four lagged and delayed rotors, rigid body as a unit quaternion; the QuadrotorAttitudePlant contract" version="0.1.0" generationTool="fmi2-export (Rust)" variableNamingConvention="structured">
+  <CoSimulation modelIdentifier="quadrotor_rotor_plant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+      <DisplayUnit name="deg/s2" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s3">
+      <BaseUnit s="-3" rad="1"/>
+      <DisplayUnit name="deg/s3" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="N.m/s">
+      <BaseUnit kg="1" m="2" s="-3"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="N.s2/rad2">
+      <BaseUnit kg="1" m="1" rad="-2"/>
+    </Unit>
+    <Unit name="N.m.s2/rad2">
+      <BaseUnit kg="1" m="2" rad="-2"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="RotorResponse" description="What follows a rotor&apos;s command with the first-order lag">
+      <Enumeration>
+        <Item name="speed" value="1" description="the rotor speed; thrust k_F w^2 (the real motor)"/>
+        <Item name="thrust" value="2" description="the thrust itself (the idealized actuator; with T_up = T_down = T_a and no saturation it is the FOPTD plant)"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logStatusWarning" description="Warnings (always reported, whatever the debug logging setting)"/>
+    <Category name="logStatusDiscard" description="Steps that could not be completed (always reported)"/>
+    <Category name="logStatusError" description="Errors, with the reason (always reported)"/>
+    <Category name="logStatusFatal" description="Fatal errors (always reported)"/>
+    <Category name="logEvents" description="Initialization, steps that end early, resets"/>
+    <Category name="logAll" description="Everything above and below"/>
+    <Category name="logCalls" description="A trace of every FMI call (on with loggingOn or with every category, or by name)"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="50.0" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="u_x" valueReference="0" description="commanded torque about body x, held over the step" causality="input" variability="continuous">
+      <Real unit="N.m" min="-1000000.0" max="1000000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="u_y" valueReference="1" description="commanded torque about body y, held over the step" causality="input" variability="continuous">
+      <Real unit="N.m" min="-1000000.0" max="1000000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="u_z" valueReference="2" description="commanded torque about body z, held over the step" causality="input" variability="continuous">
+      <Real unit="N.m" min="-1000000.0" max="1000000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="d_tau_x" valueReference="3" description="external disturbance torque about body x" causality="input" variability="continuous">
+      <Real unit="N.m" min="-1000000.0" max="1000000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="d_tau_y" valueReference="4" description="external disturbance torque about body y" causality="input" variability="continuous">
+      <Real unit="N.m" min="-1000000.0" max="1000000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="d_tau_z" valueReference="5" description="external disturbance torque about body z" causality="input" variability="continuous">
+      <Real unit="N.m" min="-1000000.0" max="1000000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="thrust_offset" valueReference="6" description="collective thrust command above the hover thrust mass * g" causality="input" variability="continuous">
+      <Real unit="N" min="-10000000.0" max="10000000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi" valueReference="7" description="Euler angle phi (ZYX)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta" valueReference="8" description="Euler angle theta (ZYX), in [-90, 90] deg" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi" valueReference="9" description="Euler angle psi (ZYX)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_x" valueReference="10" description="body rate about x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_y" valueReference="11" description="body rate about y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_z" valueReference="12" description="body rate about z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_x" valueReference="13" description="torque the rotors deliver about x (thrust moments and drag)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_y" valueReference="14" description="torque the rotors deliver about y (thrust moments and drag)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_z" valueReference="15" description="torque the rotors deliver about z (thrust moments and drag)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="f1_x" valueReference="16" description="true kinematic disturbance f1 = Theta_dot - omega" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="f1_y" valueReference="17" description="true kinematic disturbance f1 = Theta_dot - omega" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="f1_z" valueReference="18" description="true kinematic disturbance f1 = Theta_dot - omega" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="f2_x" valueReference="19" description="true lumped torque f2 = J omega_dot - tau: -omega x (J omega + h e_z) - h_dot e_z + d_tau" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="f2_y" valueReference="20" description="true lumped torque f2 = J omega_dot - tau: -omega x (J omega + h e_z) - h_dot e_z + d_tau" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="f2_z" valueReference="21" description="true lumped torque f2 = J omega_dot - tau: -omega x (J omega + h e_z) - h_dot e_z + d_tau" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="f3_x" valueReference="22" description="true actuator disturbance f3 = T_a tau_dot + tau - u" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="f3_y" valueReference="23" description="true actuator disturbance f3 = T_a tau_dot + tau - u" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="f3_z" valueReference="24" description="true actuator disturbance f3 = T_a tau_dot + tau - u" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="f1_d1_x" valueReference="25" description="time derivative of f1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="f1_d1_y" valueReference="26" description="time derivative of f1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="f1_d1_z" valueReference="27" description="time derivative of f1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="f1_d2_x" valueReference="28" description="second time derivative of f1 (right derivative of the rotor states)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s3" displayUnit="deg/s3"/>
+    </ScalarVariable>
+    <ScalarVariable name="f1_d2_y" valueReference="29" description="second time derivative of f1 (right derivative of the rotor states)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s3" displayUnit="deg/s3"/>
+    </ScalarVariable>
+    <ScalarVariable name="f1_d2_z" valueReference="30" description="second time derivative of f1 (right derivative of the rotor states)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s3" displayUnit="deg/s3"/>
+    </ScalarVariable>
+    <ScalarVariable name="f2_d1_x" valueReference="31" description="time derivative of f2, d_tau held" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="f2_d1_y" valueReference="32" description="time derivative of f2, d_tau held" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="f2_d1_z" valueReference="33" description="time derivative of f2, d_tau held" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor.omega_1" valueReference="34" description="speed of rotor 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor.omega_2" valueReference="35" description="speed of rotor 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor.omega_3" valueReference="36" description="speed of rotor 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor.omega_4" valueReference="37" description="speed of rotor 4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor.thrust_1" valueReference="38" description="thrust of rotor 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor.thrust_2" valueReference="39" description="thrust of rotor 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor.thrust_3" valueReference="40" description="thrust of rotor 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor.thrust_4" valueReference="41" description="thrust of rotor 4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="saturated.roll_pitch" valueReference="42" description="1 when, during the last step, the allocation had the roll and pitch torque scaled down; else 0" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="saturated.thrust" valueReference="43" description="1 when, during the last step, the allocation had the collective thrust moved to make room for roll and pitch; else 0" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="saturated.yaw" valueReference="44" description="1 when, during the last step, the allocation had the yaw torque scaled down; else 0" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="J_x" valueReference="45" description="moment of inertia about body x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0.000001" max="1000.0" start="0.1025"/>
+    </ScalarVariable>
+    <ScalarVariable name="J_y" valueReference="46" description="moment of inertia about body y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0.000001" max="1000.0" start="0.0859"/>
+    </ScalarVariable>
+    <ScalarVariable name="J_z" valueReference="47" description="moment of inertia about body z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0.000001" max="1000.0" start="0.115"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_a" valueReference="48" description="time constant of the controller&apos;s FOPTD actuator model; only defines f3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0001" max="10.0" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="t_d" valueReference="49" description="transport delay of the rotor commands" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" max="1.0" start="0.04"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi_0" valueReference="50" description="initial phi" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_0" valueReference="51" description="initial theta" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1.5707963267948966" max="1.5707963267948966" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi_0" valueReference="52" description="initial psi" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_x_0" valueReference="53" description="initial body rate about x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" min="-100.0" max="100.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_y_0" valueReference="54" description="initial body rate about y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" min="-100.0" max="100.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_z_0" valueReference="55" description="initial body rate about z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" min="-100.0" max="100.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_x_0" valueReference="56" description="torque the rotors start settled on about x; also the command history before the start" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="-1000.0" max="1000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_y_0" valueReference="57" description="torque the rotors start settled on about y; also the command history before the start" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="-1000.0" max="1000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_z_0" valueReference="58" description="torque the rotors start settled on about z; also the command history before the start" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="-1000.0" max="1000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_step" valueReference="59" description="largest RK4 sub-step inside a communication step" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.000001" max="1.0" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="mass" valueReference="60" description="mass; the collective thrust is mass * g + thrust_offset" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0.01" max="1000.0" start="3.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="l" valueReference="61" description="arm length, centre to rotor axis (X configuration)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="10.0" start="0.35"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor.k_F" valueReference="62" description="rotor thrust coefficient: thrust = k_F w^2 (w in rad/s)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s2/rad2" min="0.000000000001" max="1.0" start="0.00004"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor.k_M" valueReference="63" description="rotor drag coefficient: drag torque = k_M w^2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s2/rad2" min="0.000000000000001" max="1.0" start="0.000001"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor.T_up" valueReference="64" description="rotor time constant when speeding up" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0001" max="10.0" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor.T_down" valueReference="65" description="rotor time constant when slowing down" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0001" max="10.0" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor.omega_min" valueReference="66" description="lowest rotor speed (idle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" min="0.0" max="100000.0" start="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor.omega_max" valueReference="67" description="highest rotor speed" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" min="0.0" max="100000.0" start="670.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor.J_r" valueReference="68" description="spin inertia of one rotor (gyroscopic and reaction torques; 0 = none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0.0" max="1.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="delay_capacity" valueReference="69" description="commands the delay line holds within the last t_d (one per communication point); 40001 = t_d / 1 us + 1" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000000" start="40001"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor.response" valueReference="70" description="what the rotor lag acts on" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="RotorResponse" start="1"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="8" dependencies=""/>
+      <Unknown index="9" dependencies=""/>
+      <Unknown index="10" dependencies=""/>
+      <Unknown index="11" dependencies=""/>
+      <Unknown index="12" dependencies=""/>
+      <Unknown index="13" dependencies=""/>
+      <Unknown index="14" dependencies=""/>
+      <Unknown index="15" dependencies=""/>
+      <Unknown index="16" dependencies=""/>
+      <Unknown index="17" dependencies=""/>
+      <Unknown index="18" dependencies=""/>
+      <Unknown index="19" dependencies=""/>
+      <Unknown index="20" dependencies="1 2 3 4 5 6 7" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="21" dependencies="1 2 3 4 5 6 7" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="22" dependencies="1 2 3 4 5 6 7" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="23" dependencies="1 2 3 7" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="24" dependencies="1 2 3 7" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="25" dependencies="1 2 3 7" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="26" dependencies="1 2 3 4 5 6 7" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="27" dependencies="1 2 3 4 5 6 7" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="28" dependencies="1 2 3 4 5 6 7" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="29" dependencies="1 2 3 4 5 6 7" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="30" dependencies="1 2 3 4 5 6 7" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="31" dependencies="1 2 3 4 5 6 7" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="32" dependencies="1 2 3 4 5 6 7" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="33" dependencies="1 2 3 4 5 6 7" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="34" dependencies="1 2 3 4 5 6 7" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="8" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
+      <Unknown index="9" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
+      <Unknown index="10" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
+      <Unknown index="11" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
+      <Unknown index="12" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
+      <Unknown index="13" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
+      <Unknown index="14" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
+      <Unknown index="15" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
+      <Unknown index="16" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
+      <Unknown index="17" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
+      <Unknown index="18" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
+      <Unknown index="19" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
+      <Unknown index="20" dependencies="1 2 3 4 5 6 7 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
+      <Unknown index="21" dependencies="1 2 3 4 5 6 7 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
+      <Unknown index="22" dependencies="1 2 3 4 5 6 7 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
+      <Unknown index="23" dependencies="1 2 3 7 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
+      <Unknown index="24" dependencies="1 2 3 7 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
+      <Unknown index="25" dependencies="1 2 3 7 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
+      <Unknown index="26" dependencies="1 2 3 4 5 6 7 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
+      <Unknown index="27" dependencies="1 2 3 4 5 6 7 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
+      <Unknown index="28" dependencies="1 2 3 4 5 6 7 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
+      <Unknown index="29" dependencies="1 2 3 4 5 6 7 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
+      <Unknown index="30" dependencies="1 2 3 4 5 6 7 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
+      <Unknown index="31" dependencies="1 2 3 4 5 6 7 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
+      <Unknown index="32" dependencies="1 2 3 4 5 6 7 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
+      <Unknown index="33" dependencies="1 2 3 4 5 6 7 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
+      <Unknown index="34" dependencies="1 2 3 4 5 6 7 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
+      <Unknown index="35" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
+      <Unknown index="36" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
+      <Unknown index="37" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
+      <Unknown index="38" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
+      <Unknown index="39" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
+      <Unknown index="40" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
+      <Unknown index="41" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
+      <Unknown index="42" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
+      <Unknown index="43" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
+      <Unknown index="44" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
+      <Unknown index="45" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
