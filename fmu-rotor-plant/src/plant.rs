@@ -95,6 +95,8 @@ pub struct RotorPlant {
     time_ticks: i64,
     /// Body to inertial, `[w, x, y, z]`.
     q: [f64; 4],
+    /// The Euler angles last reported, phi and psi unwrapped (see [`Self::attitude`]).
+    euler: [f64; 3],
     w: [f64; 3],
     /// Rotor speeds (rad/s) or thrusts (N), after `params.response`.
     rotor: [f64; 4],
@@ -120,6 +122,7 @@ impl Clone for RotorPlant {
         self.start_ticks = src.start_ticks;
         self.time_ticks = src.time_ticks;
         self.q = src.q;
+        self.euler = src.euler;
         self.w = src.w;
         self.rotor = src.rotor;
         self.saturation = src.saturation;
@@ -145,6 +148,7 @@ impl RotorPlant {
             .map_err(RotorPlantError::DelayLine)?;
         let mut plant = RotorPlant {
             q: body::quaternion_of_euler(params.attitude_0),
+            euler: params.attitude_0,
             w: params.omega_0,
             rotor: [0.0; 4],
             t_d_ticks,
@@ -267,6 +271,7 @@ impl RotorPlant {
         }
         self.history.commit(pending, end - td);
         self.q = b.q;
+        self.euler = unwrapped(body::euler_of_quaternion(b.q), self.euler);
         self.w = b.w;
         self.rotor = rotor;
         self.saturation = saturation;
@@ -287,9 +292,12 @@ impl RotorPlant {
         self.q
     }
 
-    /// ZYX Euler angles `[phi, theta, psi]` (see [`body::euler_of_quaternion`]).
+    /// ZYX Euler angles `[phi, theta, psi]` of the attitude, theta in [-pi/2, pi/2]. phi and
+    /// psi are continuous across +-pi, as QuadrotorAttitudePlant's (each communication point
+    /// takes the 2 pi multiple nearest the previous value); over the pole they turn by pi
+    /// ([`body::euler_of_quaternion`]).
     pub fn attitude(&self) -> [f64; 3] {
-        body::euler_of_quaternion(self.q)
+        self.euler
     }
 
     pub fn omega(&self) -> [f64; 3] {
@@ -388,6 +396,11 @@ impl RotorPlant {
         if (norm - 1.0).abs() > 1e-12 {
             return Err(format!("the attitude quaternion has norm {norm}, not 1"));
         }
+        let of_euler = body::quaternion_of_euler(self.euler);
+        let dot: f64 = (0..4).map(|i| of_euler[i] * self.q[i]).sum();
+        if !self.euler.iter().all(|a| a.is_finite()) || (dot.abs() - 1.0).abs() > 1e-9 {
+            return Err("the Euler angles do not describe the attitude quaternion".into());
+        }
         let (lo, hi) = match params.response {
             Response::Speed => (params.omega_min, params.omega_max),
             Response::Thrust => params.thrust_range(),
@@ -408,6 +421,17 @@ impl RotorPlant {
         }
         self.history.check(self.time_ticks)
     }
+}
+
+/// `angles` with phi and psi moved by the multiple of 2 pi that brings them nearest `previous`.
+fn unwrapped(angles: [f64; 3], previous: [f64; 3]) -> [f64; 3] {
+    let tau = std::f64::consts::TAU;
+    let near = |a: f64, p: f64| a + tau * ((p - a) / tau).round();
+    [
+        near(angles[0], previous[0]),
+        angles[1],
+        near(angles[2], previous[2]),
+    ]
 }
 
 /// The command in force before the start: hover thrust and `tau_0`.
@@ -591,6 +615,28 @@ mod tests {
         }
         let truth = plant.truth(&inputs([0.0; 3]), [0.0; 3]).unwrap();
         assert!(truth.f1.iter().all(|v| v.is_finite()));
+    }
+
+    #[test]
+    fn a_roll_past_half_a_turn_reports_a_continuous_phi() {
+        let p = Params {
+            omega_0: [4.0, 0.0, 0.0],
+            attitude_0: [3.0, 0.0, -3.1],
+            ..Params::default()
+        };
+        let plant = run(p, MS, 1000, |_| inputs([0.0; 3]));
+        let [phi, theta, psi] = plant.attitude();
+        assert!(
+            (phi - 7.0).abs() < 1e-9 && theta.abs() < 1e-12,
+            "{phi} {theta}"
+        );
+        assert!((psi + 3.1).abs() < 1e-12, "{psi}");
+        let mut spoiled = plant.clone();
+        spoiled.euler[0] += 0.1;
+        let e = spoiled
+            .check_restored(plant.params(), plant.time_ticks())
+            .unwrap_err();
+        assert!(e.contains("Euler"), "{e}");
     }
 
     #[test]
