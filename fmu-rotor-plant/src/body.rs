@@ -49,14 +49,20 @@ pub fn lumped_torque(j: [f64; 3], w: [f64; 3], h: [f64; 2], d: [f64; 3]) -> [f64
     [g[0] + d[0], g[1] + d[1], g[2] - h[1] + d[2]]
 }
 
-/// df2/dt along the motion, d held: `-w' x (J w + h e_z) - w x (J w' + h' e_z) - h'' e_z`.
+/// df2/dt along the motion: `-w' x (J w + h e_z) - w x (J w' + h' e_z) - h'' e_z + d'`.
 #[inline]
-pub fn lumped_torque_rate(j: [f64; 3], w: [f64; 3], w1: [f64; 3], h: [f64; 3]) -> [f64; 3] {
+pub fn lumped_torque_rate(
+    j: [f64; 3],
+    w: [f64; 3],
+    w1: [f64; 3],
+    h: [f64; 3],
+    d1: [f64; 3],
+) -> [f64; 3] {
     let (wv, w1v) = (Vector3::from(w), Vector3::from(w1));
     let l = Vector3::new(j[0] * w[0], j[1] * w[1], j[2] * w[2] + h[0]);
     let l1 = Vector3::new(j[0] * w1[0], j[1] * w1[1], j[2] * w1[2] + h[1]);
     let r = -w1v.cross(&l) - wv.cross(&l1);
-    [r[0], r[1], r[2] - h[2]]
+    [r[0] + d1[0], r[1] + d1[1], r[2] - h[2] + d1[2]]
 }
 
 /// `J^-1 (tau + f2)`.

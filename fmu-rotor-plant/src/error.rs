@@ -15,6 +15,8 @@ pub enum RotorPlantError {
     },
     /// Parameters each in range that do not make a plant together; the message names them.
     InconsistentParameters(String),
+    /// A `noise.*` or `gust.*` parameter the environment refuses; the message names it.
+    Environment(String),
     /// The command history cannot be reserved.
     DelayLine(String),
     /// The step needs more commands within the last t_d than `delay_capacity` holds.
@@ -69,7 +71,7 @@ impl fmt::Display for RotorPlantError {
                 f,
                 "parameter {name} = {value} is outside its range {min} to {max}"
             ),
-            InconsistentParameters(msg) | DelayLine(msg) => f.write_str(msg),
+            InconsistentParameters(msg) | Environment(msg) | DelayLine(msg) => f.write_str(msg),
             DelayCapacityExceeded { needed, capacity } => write!(
                 f,
                 "the step needs {needed} rotor commands within the last t_d (one per \

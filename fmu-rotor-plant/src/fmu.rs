@@ -6,6 +6,7 @@ use fmi2_export::{
     DefaultExperiment, Dependencies, EnumType, Fmi2Model, ModelInfo, ParamBounds, Point, Step,
     StepError, TableBuilder, Time, Values, Vr,
 };
+use plant_environment::{range as env_range, GustParams, NoiseParams};
 use serde::{Deserialize, Serialize};
 
 use crate::error::RotorPlantError;
@@ -52,6 +53,10 @@ pub struct Vars {
     reals: Vec<Vr>,
     delay_capacity: Vr,
     response: Vr,
+    /// `noise.angle_std`, `noise.rate_std`, `noise.torque_std`, `noise.seed`.
+    noise: [Vr; 4],
+    /// `gust.rms_x` .. `gust.rms_z`, `gust.f_min`, `gust.f_max`, `gust.components`, `gust.seed`.
+    gust: [Vr; 7],
 }
 
 #[derive(Debug, Serialize, Deserialize)]
@@ -99,6 +104,23 @@ fn params(vars: &Vars, v: &Values) -> Params {
         response: match v.integer(vars.response) {
             2 => Response::Thrust,
             _ => Response::Speed,
+        },
+        noise: NoiseParams {
+            angle_std: v.real(vars.noise[0]),
+            rate_std: v.real(vars.noise[1]),
+            torque_std: v.real(vars.noise[2]),
+            seed: v.integer(vars.noise[3]),
+        },
+        gust: GustParams {
+            rms: [
+                v.real(vars.gust[0]),
+                v.real(vars.gust[1]),
+                v.real(vars.gust[2]),
+            ],
+            f_min: v.real(vars.gust[3]),
+            f_max: v.real(vars.gust[4]),
+            components: v.integer(vars.gust[5]),
+            seed: v.integer(vars.gust[6]),
         },
     }
 }
@@ -162,6 +184,91 @@ const REAL_PARAMETERS: [(&str, &str); 24] = [
         "spin inertia of one rotor (gyroscopic and reaction torques; 0 = none)",
     ),
 ];
+
+/// The `noise.*` and `gust.*` parameters, with plant-environment's ranges.
+fn declare_environment(t: &mut TableBuilder, d: &Params) -> ([Vr; 4], [Vr; 7]) {
+    let real = |t: &mut TableBuilder, name: &str, unit, start, (lo, hi), desc: &str| {
+        t.real_parameter(name, unit, start, ParamBounds::Range(lo, hi), desc)
+    };
+    let seed = |t: &mut TableBuilder, name: &str, start, desc: &str| {
+        t.integer_parameter(name, start, env_range::SEED.0, env_range::SEED.1, desc)
+    };
+    let n = &d.noise;
+    let noise = [
+        real(
+            t,
+            "noise.angle_std",
+            "rad",
+            n.angle_std,
+            env_range::ANGLE_STD,
+            "standard deviation of the Gaussian noise on phi, theta, psi (0 = off)",
+        ),
+        real(
+            t,
+            "noise.rate_std",
+            "rad/s",
+            n.rate_std,
+            env_range::RATE_STD,
+            "standard deviation of the Gaussian noise on omega_x, omega_y, omega_z (0 = off)",
+        ),
+        real(
+            t,
+            "noise.torque_std",
+            "N.m",
+            n.torque_std,
+            env_range::TORQUE_STD,
+            "standard deviation of the Gaussian noise on tau_x, tau_y, tau_z (0 = off)",
+        ),
+        seed(t, "noise.seed", n.seed, "seed of the sensor noise"),
+    ];
+    let g = &d.gust;
+    let rms = |t: &mut TableBuilder, axis: usize| {
+        let a = AXES[axis];
+        real(
+            t,
+            &format!("gust.rms_{a}"),
+            "N.m",
+            g.rms[axis],
+            env_range::GUST_RMS,
+            &format!("RMS of the gust torque about body {a}, added to d_tau_{a} (0 = off)"),
+        )
+    };
+    let gust = [
+        rms(t, 0),
+        rms(t, 1),
+        rms(t, 2),
+        real(
+            t,
+            "gust.f_min",
+            "Hz",
+            g.f_min,
+            env_range::GUST_F_MIN,
+            "lower edge of the gust's band",
+        ),
+        real(
+            t,
+            "gust.f_max",
+            "Hz",
+            g.f_max,
+            env_range::GUST_F_MAX,
+            "upper edge of the gust's band",
+        ),
+        t.integer_parameter(
+            "gust.components",
+            g.components,
+            env_range::GUST_COMPONENTS.0,
+            env_range::GUST_COMPONENTS.1,
+            "sinusoids per axis in the gust",
+        ),
+        seed(
+            t,
+            "gust.seed",
+            g.seed,
+            "seed of the gust's frequencies and phases",
+        ),
+    ];
+    (noise, gust)
+}
 
 impl Fmi2Model for RotorPlantFmu {
     type Vars = Vars;
@@ -351,6 +458,7 @@ impl Fmi2Model for RotorPlantFmu {
              40001 = t_d / 1 us + 1",
         );
         let response = t.enum_parameter("rotor.response", &RESPONSE, "what the rotor lag acts on");
+        let (noise, gust) = declare_environment(t, &d);
         Vars {
             u,
             d_tau,
@@ -370,6 +478,8 @@ impl Fmi2Model for RotorPlantFmu {
             reals,
             delay_capacity,
             response,
+            noise,
+            gust,
         }
     }
 
@@ -385,11 +495,12 @@ impl Fmi2Model for RotorPlantFmu {
         _point: Point,
     ) -> Result<(), String> {
         let p = &self.plant;
-        v.set_real3(&vars.attitude, p.attitude());
-        v.set_real3(&vars.omega, p.omega());
-        v.set_real3(&vars.tau, p.tau());
+        let m = p.measured();
+        v.set_real3(&vars.attitude, [m[0], m[1], m[2]]);
+        v.set_real3(&vars.omega, [m[3], m[4], m[5]]);
+        v.set_real3(&vars.tau, [m[6], m[7], m[8]]);
         let i = inputs(vars, v);
-        let truth = p.truth(&i, i.d_tau).map_err(|e| e.to_string())?;
+        let truth = p.truth(&i).map_err(|e| e.to_string())?;
         v.set_real3(&vars.f1, truth.f1);
         v.set_real3(&vars.f2, truth.f2);
         v.set_real3(&vars.f3, truth.f3);
@@ -412,9 +523,8 @@ impl Fmi2Model for RotorPlantFmu {
     fn do_step(&mut self, vars: &Vars, v: &mut Values, step: Step) -> Result<(), StepError> {
         let i = inputs(vars, v);
         let h = step.end.ticks() - step.start.ticks();
-        let d = i.d_tau;
         self.plant
-            .step(step.start.ticks(), h, &i, &|_| d)
+            .step(step.start.ticks(), h, &i)
             .map_err(|e| match e {
                 // Nothing changed: the master may retry with other inputs or stop.
                 RotorPlantError::NonFiniteState { .. } => StepError::Discard(e.to_string()),

@@ -1,6 +1,7 @@
 //! The plant's parameters, their ranges and their defaults (the paper-matching airframe of
 //! `presets/plant/rotor-paper.ssv`, docs/rotor-plant.md).
 
+use plant_environment::{GustParams, NoiseParams};
 use serde::{Deserialize, Serialize};
 
 use crate::error::RotorPlantError;
@@ -93,6 +94,10 @@ pub struct Params {
     pub j_r: f64,
     /// `rotor.response`.
     pub response: Response,
+    /// `noise.*`: sensor noise on the measured outputs (off by default).
+    pub noise: NoiseParams,
+    /// `gust.*`: gust torque added to `d_tau` (off by default).
+    pub gust: GustParams,
 }
 
 impl Default for Params {
@@ -118,6 +123,8 @@ impl Default for Params {
             omega_max: 670.0,
             j_r: 0.0,
             response: Response::Speed,
+            noise: NoiseParams::default(),
+            gust: GustParams::default(),
         }
     }
 }
@@ -193,6 +200,10 @@ impl Params {
                 max: max.into(),
             });
         }
+        let environment =
+            |e: plant_environment::EnvError| RotorPlantError::Environment(e.to_string());
+        self.noise.validate().map_err(environment)?;
+        self.gust.validate().map_err(environment)?;
         if self.omega_min >= self.omega_max {
             return Err(RotorPlantError::InconsistentParameters(format!(
                 "rotor.omega_min = {} rad/s is not below rotor.omega_max = {} rad/s",

@@ -6,6 +6,7 @@
 //! the state that gives its thrust, and the body follows the rotors' torque. Time is integer
 //! ticks of 1 ns, so every breakpoint `t_k + t_d` is hit exactly.
 
+use plant_environment::{Gust, SensorNoise, CHANNELS};
 use serde::{Deserialize, Serialize};
 
 use crate::body;
@@ -103,6 +104,9 @@ pub struct RotorPlant {
     history: CommandHistory,
     /// What the allocation cut during the last step.
     saturation: Saturation,
+    /// Built from `params.noise` and `params.gust`; stateless, so only rebuilt on restore.
+    noise: SensorNoise,
+    gust: Gust,
 }
 
 impl Clone for RotorPlant {
@@ -110,6 +114,7 @@ impl Clone for RotorPlant {
         RotorPlant {
             params: self.params.clone(),
             history: self.history.clone(),
+            gust: self.gust.clone(),
             ..*self
         }
     }
@@ -126,6 +131,8 @@ impl Clone for RotorPlant {
         self.w = src.w;
         self.rotor = src.rotor;
         self.saturation = src.saturation;
+        self.noise = src.noise;
+        self.gust.clone_from(&src.gust);
     }
 }
 
@@ -146,6 +153,10 @@ impl RotorPlant {
         let rest = rest_command(&params);
         let history = CommandHistory::with_capacity(params.delay_capacity as usize, rest)
             .map_err(RotorPlantError::DelayLine)?;
+        let environment =
+            |e: plant_environment::EnvError| RotorPlantError::Environment(e.to_string());
+        let noise = SensorNoise::new(params.noise).map_err(environment)?;
+        let gust = Gust::new(params.gust).map_err(environment)?;
         let mut plant = RotorPlant {
             q: body::quaternion_of_euler(params.attitude_0),
             euler: params.attitude_0,
@@ -156,6 +167,8 @@ impl RotorPlant {
             time_ticks: start_ticks,
             history,
             saturation: Saturation::default(),
+            noise,
+            gust,
             params,
         };
         let (thrust, saturation) = plant.allocate(rest);
@@ -187,16 +200,10 @@ impl RotorPlant {
         }
     }
 
-    /// Records the command of `inputs` at `t` (ticks) and integrates to `t + h`; `d(t_s)` is
-    /// the external torque at time `t_s` (s). `h = 0` only records the command. Never
-    /// allocates; on error nothing changes.
-    pub fn step(
-        &mut self,
-        t: i64,
-        h: i64,
-        inputs: &Inputs,
-        d: &impl Fn(f64) -> [f64; 3],
-    ) -> Result<(), RotorPlantError> {
+    /// Records the command of `inputs` at `t` (ticks) and integrates to `t + h`, the external
+    /// torque `d_tau` plus the gust at each stage time. `h = 0` only records the command.
+    /// Never allocates; on error nothing changes.
+    pub fn step(&mut self, t: i64, h: i64, inputs: &Inputs) -> Result<(), RotorPlantError> {
         if t != self.time_ticks {
             return Err(RotorPlantError::TimeMismatch {
                 expected_s: ticks_to_seconds(self.time_ticks),
@@ -252,6 +259,15 @@ impl RotorPlant {
         } else {
             self.saturation
         };
+        let gust = &self.gust;
+        let d_tau = inputs.d_tau;
+        let d = |t_s: f64| -> [f64; 3] {
+            if gust.is_off() {
+                return d_tau;
+            }
+            let g = gust.torque(t_s);
+            std::array::from_fn(|i| d_tau[i] + g[i])
+        };
         let mut cur = t;
         while cur < end {
             let f = self.history.in_force(cur - td, &pending);
@@ -266,7 +282,7 @@ impl RotorPlant {
             let len_s = ticks_to_seconds(piece_end - cur);
             let n = integrator::substeps(len_s, max_step);
             let t0_s = ticks_to_seconds(cur);
-            integrator::integrate_piece(&mut b, &mut rotor, t0_s, len_s, n, &model, target, d)?;
+            integrator::integrate_piece(&mut b, &mut rotor, t0_s, len_s, n, &model, target, &d)?;
             cur = piece_end;
         }
         self.history.commit(pending, end - td);
@@ -319,13 +335,21 @@ impl RotorPlant {
         self.mixer().torque(self.thrusts())
     }
 
+    /// `[phi, theta, psi, omega_*, tau_*]` as a sensor gives them: the state plus the sensor
+    /// noise of this communication point (exactly the state when the noise is off).
+    pub fn measured(&self) -> [f64; CHANNELS] {
+        let (a, w, tau) = (self.attitude(), self.w, self.tau());
+        let noise = self.noise.samples(self.time_ticks);
+        std::array::from_fn(|i| [a, w, tau][i / 3][i % 3] + noise[i])
+    }
+
     pub fn saturation(&self) -> Saturation {
         self.saturation
     }
 
-    /// The truth outputs at the current time for the inputs set now and the external torque
-    /// `d` acting now; refused when one is not finite (finite inputs too large for the plant).
-    pub fn truth(&self, inputs: &Inputs, d: [f64; 3]) -> Result<Truth, RotorPlantError> {
+    /// The truth outputs at the current time for the inputs set now (d_tau held, the gust as
+    /// it goes on); refused when one is not finite (finite inputs too large for the plant).
+    pub fn truth(&self, inputs: &Inputs) -> Result<Truth, RotorPlantError> {
         let p = &self.params;
         let mixer = self.mixer();
         let rotors = Rotors::new(p);
@@ -340,9 +364,16 @@ impl RotorPlant {
         let thrust = rotors.thrust(&s);
         let (tau, tau1) = (mixer.torque(thrust.value), mixer.torque(thrust.d1));
         let h = rotors.momentum(&s);
+        let now_s = ticks_to_seconds(self.time_ticks);
+        let (gust, gust_d1) = if self.gust.is_off() {
+            ([0.0; 3], [0.0; 3])
+        } else {
+            (self.gust.torque(now_s), self.gust.torque_d1(now_s))
+        };
+        let d: [f64; 3] = std::array::from_fn(|i| inputs.d_tau[i] + gust[i]);
         let f2 = body::lumped_torque(p.j, self.w, [h[0], h[1]], d);
         let w1 = body::accel(p.j, tau, f2);
-        let f2_d1 = body::lumped_torque_rate(p.j, self.w, w1, h);
+        let f2_d1 = body::lumped_torque_rate(p.j, self.w, w1, h, gust_d1);
         let w2 = body::accel(p.j, tau1, f2_d1);
         let [rate, acc, third] = euler_derivatives(self.attitude(), self.w, w1, w2);
         let truth = Truth {
@@ -357,7 +388,7 @@ impl RotorPlant {
             None => Ok(truth),
             Some(output) => Err(RotorPlantError::NonFiniteOutput {
                 output,
-                time_s: ticks_to_seconds(self.time_ticks),
+                time_s: now_s,
             }),
         }
     }
@@ -372,7 +403,10 @@ impl RotorPlant {
                 ticks_to_seconds(now)
             ));
         }
-        if self.params != *params {
+        if self.params != *params
+            || *self.noise.params() != params.noise
+            || *self.gust.params() != params.gust
+        {
             return Err(
                 "the plant state was built with other parameters than the instance holds".into(),
             );
@@ -442,12 +476,9 @@ fn rest_command(p: &Params) -> [f64; 4] {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use plant_environment::{GustParams, NoiseParams};
 
     const MS: i64 = 1_000_000;
-
-    fn no_d(_: f64) -> [f64; 3] {
-        [0.0; 3]
-    }
 
     fn inputs(u: [f64; 3]) -> Inputs {
         Inputs {
@@ -461,9 +492,7 @@ mod tests {
     fn run(p: Params, h: i64, n: i64, cmd: impl Fn(f64) -> Inputs) -> RotorPlant {
         let mut plant = RotorPlant::new(p, 0).unwrap();
         for k in 0..n {
-            let i = cmd(ticks_to_seconds(k * h));
-            let d = i.d_tau;
-            plant.step(k * h, h, &i, &|_| d).unwrap();
+            plant.step(k * h, h, &cmd(ticks_to_seconds(k * h))).unwrap();
         }
         plant
     }
@@ -491,7 +520,7 @@ mod tests {
         let mut t = 0;
         let mut step_to = |plant: &mut RotorPlant, until: i64| {
             while t < until {
-                plant.step(t, MS, &inputs(u), &no_d).unwrap();
+                plant.step(t, MS, &inputs(u)).unwrap();
                 t += MS;
             }
         };
@@ -538,7 +567,7 @@ mod tests {
             let mut plant = RotorPlant::new(p.clone(), 0).unwrap();
             let mut worst = 0.0f64;
             for k in 0..(1000 * MS / h) {
-                plant.step(k * h, h, &inputs(u), &no_d).unwrap();
+                plant.step(k * h, h, &inputs(u)).unwrap();
                 let s = ticks_to_seconds((k + 1) * h) - p.t_d;
                 let gain = if s > 0.0 {
                     1.0 - (-s / p.t_a).exp()
@@ -597,7 +626,7 @@ mod tests {
         };
         let mut plant = RotorPlant::new(p, 0).unwrap();
         for k in 0..1200 {
-            plant.step(k * MS, MS, &inputs([0.0; 3]), &no_d).unwrap();
+            plant.step(k * MS, MS, &inputs([0.0; 3])).unwrap();
             let a = w * ticks_to_seconds((k + 1) * MS);
             let exact = [(0.5 * a).cos(), 0.0, (0.5 * a).sin(), 0.0];
             let q = plant.quaternion();
@@ -613,7 +642,7 @@ mod tests {
                 assert!((phi.abs() - pi).abs() < 1e-9 && (psi.abs() - pi).abs() < 1e-9);
             }
         }
-        let truth = plant.truth(&inputs([0.0; 3]), [0.0; 3]).unwrap();
+        let truth = plant.truth(&inputs([0.0; 3])).unwrap();
         assert!(truth.f1.iter().all(|v| v.is_finite()));
     }
 
@@ -641,8 +670,8 @@ mod tests {
 
     #[test]
     fn the_truth_outputs_are_the_derivatives_along_the_motion() {
-        // Speed response with spin inertia and unequal time constants: every term of f2 and of
-        // the derivative chains is active. Central differences of the outputs over +-1 ms.
+        // Speed response with spin inertia, unequal time constants and a gust: every term of f2
+        // and of the derivative chains is active. Central differences of the outputs over +-1 ms.
         let p = Params {
             j_r: 2e-4,
             t_up: 0.05,
@@ -650,6 +679,10 @@ mod tests {
             t_d: 0.0,
             omega_0: [0.8, -0.6, 1.1],
             attitude_0: [0.4, -0.5, 0.3],
+            gust: GustParams {
+                rms: [0.05, 0.03, 0.02],
+                ..GustParams::default()
+            },
             ..Params::default()
         };
         let i = Inputs {
@@ -657,7 +690,6 @@ mod tests {
             thrust_offset: 2.0,
             d_tau: [0.05, -0.05, 0.05],
         };
-        let d = i.d_tau;
         let mut plant = RotorPlant::new(p.clone(), 0).unwrap();
         let h = 100_000; // 0.1 ms
         let mut samples = Vec::new();
@@ -666,9 +698,9 @@ mod tests {
                 plant.attitude(),
                 plant.omega(),
                 plant.tau(),
-                plant.truth(&i, d).unwrap(),
+                plant.truth(&i).unwrap(),
             ));
-            plant.step(k * h, h, &i, &|_| d).unwrap();
+            plant.step(k * h, h, &i).unwrap();
         }
         let dt = 1e-4;
         let k = 2000;
@@ -710,6 +742,40 @@ mod tests {
     }
 
     #[test]
+    fn sensor_noise_is_seeded_and_on_the_measurements_only() {
+        let noisy = |seed| Params {
+            noise: NoiseParams {
+                angle_std: 1e-3,
+                rate_std: 1e-2,
+                torque_std: 1e-3,
+                seed,
+            },
+            ..Params::default()
+        };
+        let cmd = |t: f64| inputs([0.2 * t.sin(), 0.1, -0.1]);
+        let clean = run(Params::default(), MS, 200, cmd);
+        let a = run(noisy(4), MS, 200, cmd);
+        let b = run(noisy(5), MS, 200, cmd);
+        let state: Vec<f64> = [clean.attitude(), clean.omega(), clean.tau()].concat();
+        assert_eq!(clean.measured().to_vec(), state, "off is exactly the state");
+        assert_eq!(
+            [a.attitude(), a.omega(), a.tau()].concat(),
+            state,
+            "noise never feeds back"
+        );
+        assert_eq!(
+            a.measured(),
+            run(noisy(4), MS, 200, cmd).measured(),
+            "same seed, same run"
+        );
+        assert_ne!(a.measured(), b.measured());
+        for (i, (m, s)) in a.measured().iter().zip(&state).enumerate() {
+            let std = [1e-3, 1e-2, 1e-3][i / 3];
+            assert!(m != s && (m - s).abs() < 6.0 * std, "channel {i}");
+        }
+    }
+
+    #[test]
     fn runs_are_deterministic_and_a_restored_state_continues_bit_identically() {
         let p = Params {
             j_r: 1e-4,
@@ -725,8 +791,8 @@ mod tests {
         let mut a = a;
         for k in 300..400 {
             let i = cmd(ticks_to_seconds(k * MS));
-            a.step(k * MS, MS, &i, &no_d).unwrap();
-            restored.step(k * MS, MS, &i, &no_d).unwrap();
+            a.step(k * MS, MS, &i).unwrap();
+            restored.step(k * MS, MS, &i).unwrap();
         }
         assert_eq!(
             postcard::to_allocvec(&a).unwrap(),
