@@ -2,7 +2,7 @@
 
 `load_preset(name)` reads an SSV whose parameter names are `component.variable` and returns the
 values per component. `rotor_loop(...)` is scripts/cosim.py's closed loop with
-QuadrotorRotorPlant.fmu in the plant's place. Run as a script, it prints Table 2 (RMS of the
+QuadrotorRotorPlant.fmu as its plant. Run as a script, it prints Table 2 (RMS of the
 tracking errors over 40-50 s, deg) for both presets and both controllers:
 
     .venv/bin/python tests/python/rotor_presets.py [--fmu-dir target/fmu]
@@ -11,7 +11,6 @@ tracking errors over 40-50 s, deg) for both presets and both controllers:
 from __future__ import annotations
 
 import argparse
-import contextlib
 import sys
 import xml.etree.ElementTree as ET
 from pathlib import Path
@@ -36,29 +35,13 @@ def load_preset(name: str) -> dict[str, dict[str, float]]:
     return out
 
 
-@contextlib.contextmanager
-def rotor_plant_in_the_loop(fmu_dir: Path):
-    """cosim's components take the rotor plant's FMU where they ask for the plant's."""
-    original = cosim.fmu_path
-
-    def path(name: str) -> Path:
-        return fmu_dir / f"{ROTOR_PLANT if name == 'QuadrotorAttitudePlant' else name}.fmu"
-
-    cosim.fmu_path = path
-    try:
-        yield
-    finally:
-        cosim.fmu_path = original
-
-
 def rotor_loop(fmu_dir: Path, preset: str, controller: dict | None = None, plant: dict | None = None,
                stop: float = 50.0) -> cosim.Result:
     """The paper's scenario at 1 ms on the rotor plant with a preset (plant and controller
     parameters), `controller` and `plant` overriding it."""
     p = load_preset(preset)
-    with rotor_plant_in_the_loop(fmu_dir):
-        return cosim.run_closed_loop(step=1e-3, stop=stop, controller={**p["controller"], **(controller or {})},
-                                     plant={**p["plant"], **(plant or {})})
+    return cosim.run_closed_loop(step=1e-3, stop=stop, controller={**p["controller"], **(controller or {})},
+                                 plant={**p["plant"], **(plant or {})}, plant_fmu=fmu_dir / f"{ROTOR_PLANT}.fmu")
 
 
 def replay_saturation(fmu_dir: Path, result: cosim.Result) -> tuple[list[str], "list[int]", bool]:
@@ -70,8 +53,7 @@ def replay_saturation(fmu_dir: Path, result: cosim.Result) -> tuple[list[str], "
     flags = ["saturated.roll_pitch", "saturated.thrust", "saturated.yaw"]
     params = dict(result.meta["plant"])
     stop = float(result.time[-1])
-    with rotor_plant_in_the_loop(fmu_dir):
-        plant = cosim.Component("QuadrotorAttitudePlant", "replay", params, 0.0, stop)
+    plant = cosim.Component(fmu_dir / f"{ROTOR_PLANT}.fmu", "replay", params, 0.0, stop)
     try:
         write_u, read_flags, read_meas = plant.writer(cosim.COMMANDS), plant.reader(flags), plant.reader(cosim.MEASURED)
         counts = np.zeros(3, dtype=int)

@@ -51,7 +51,7 @@ def test_the_paper_preset_is_the_fmus_default():
 
 def open_loop(fmu_name: str, params: dict, seconds: float, h: float = 1e-3) -> np.ndarray:
     """MEASURED and TRUTH at every communication point under a command that sweeps all axes."""
-    comp = cosim.Component(fmu_name, "open", params, 0.0, seconds)
+    comp = cosim.Component(FMU_DIR / f"{fmu_name}.fmu", "open", params, 0.0, seconds)
     try:
         write_u = comp.writer(cosim.COMMANDS)
         read = comp.reader(cosim.MEASURED + cosim.TRUTH)
