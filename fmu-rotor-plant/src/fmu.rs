@@ -577,6 +577,89 @@ mod tests {
     }
 
     #[test]
+    fn every_parameter_reaches_the_plant_under_its_own_name() {
+        // Distinct values everywhere, so two swapped handles cannot pass.
+        let want = Params {
+            j: [0.11, 0.12, 0.13],
+            t_a: 0.09,
+            t_d: 0.03,
+            attitude_0: [0.1, 0.2, 0.3],
+            omega_0: [0.4, 0.5, 0.6],
+            tau_0: [0.01, 0.02, 0.03],
+            max_step: 5e-4,
+            delay_capacity: 777,
+            mass: 2.9,
+            arm: 0.34,
+            k_f: 4.1e-5,
+            k_m: 1.1e-6,
+            t_up: 0.08,
+            t_down: 0.12,
+            omega_min: 90.0,
+            omega_max: 680.0,
+            j_r: 1e-5,
+            response: Response::Thrust,
+            noise: NoiseParams {
+                angle_std: 1e-3,
+                rate_std: 2e-3,
+                torque_std: 3e-3,
+                seed: 4,
+            },
+            gust: GustParams {
+                rms: [0.01, 0.02, 0.03],
+                f_min: 0.2,
+                f_max: 3.0,
+                components: 9,
+                seed: 5,
+            },
+        };
+        let (vars, table, mut v) = setup();
+        let mut set =
+            |name: &str, value: f64| v.set_real(table.vr_of(name).unwrap() as usize, value);
+        for (name, value, _) in want.reals() {
+            set(name, value);
+        }
+        let n = &want.noise;
+        let g = &want.gust;
+        for (name, value) in [
+            ("delay_capacity", 777.0),
+            ("rotor.response", 2.0),
+            ("noise.angle_std", n.angle_std),
+            ("noise.rate_std", n.rate_std),
+            ("noise.torque_std", n.torque_std),
+            ("noise.seed", 4.0),
+            ("gust.rms_x", g.rms[0]),
+            ("gust.rms_y", g.rms[1]),
+            ("gust.rms_z", g.rms[2]),
+            ("gust.f_min", g.f_min),
+            ("gust.f_max", g.f_max),
+            ("gust.components", 9.0),
+            ("gust.seed", 5.0),
+        ] {
+            set(name, value);
+        }
+        assert_eq!(params(&vars, &v), want);
+    }
+
+    #[test]
+    fn a_value_outside_a_declared_range_is_refused_by_the_plant_too() {
+        let (vars, table, start) = setup();
+        for (name, _, (min, max)) in Params::default().reals() {
+            let vr = table.vr_of(name).unwrap();
+            let var = table.get(vr).unwrap();
+            for bad in [
+                min - (min.abs() * 1e-9).max(1e-12),
+                max + (max.abs() * 1e-9).max(1e-12),
+            ] {
+                assert!(table.check_value(var, bad).is_err(), "{name} = {bad}");
+                let mut v = start.clone();
+                v.set_real(vr as usize, bad);
+                let e = RotorPlantFmu::instantiate(&vars, &v, Time::ZERO).unwrap_err();
+                assert!(e.contains(name), "{name}: {e}");
+            }
+        }
+    }
+
+    #[test]
     fn an_oversized_step_is_refused_and_the_instance_goes_on() {
         let (vars, _, mut v) = setup();
         let mut plant = RotorPlantFmu::instantiate(&vars, &v, Time::ZERO).unwrap();
