@@ -25,7 +25,8 @@ class Requirement:
     unit: str
     section: str
     required: bool
-    #: Outputs only: the inputs it may depend on directly; () means none ("dependencies=''").
+    #: Outputs only: the inputs it may depend on directly; () means none ("dependencies=''"),
+    #: None any (a truth output may depend on whatever inputs the plant has, extra ones too).
     may_depend_on: tuple[str, ...] | None = None
     type: str = "Real"
 
@@ -36,8 +37,6 @@ TRUTH = "Truth outputs (optional)"
 PARAMETERS = "Parameters the tools read (optional)"
 ENVIRONMENT = "Sensor noise and gusts (optional)"
 
-_U = tuple(f"u_{x}" for x in XYZ)
-_D = tuple(f"d_tau_{x}" for x in XYZ)
 
 REQUIREMENTS: tuple[Requirement, ...] = (
     *(Requirement(f"u_{x}", "input", "N.m", INPUTS, True) for x in XYZ),
@@ -46,12 +45,12 @@ REQUIREMENTS: tuple[Requirement, ...] = (
     *(Requirement(f"omega_{x}", "output", "rad/s", MEASURED, True, ()) for x in XYZ),
     *(Requirement(f"tau_{x}", "output", "N.m", MEASURED, True, ()) for x in XYZ),
     *(Requirement(f"{a}_true", "output", "rad", TRUTH, False, ()) for a in ANGLES),
-    *(Requirement(f"f1_{x}", "output", "rad/s", TRUTH, False, _U + _D) for x in XYZ),
-    *(Requirement(f"f1_d1_{x}", "output", "rad/s2", TRUTH, False, _U + _D) for x in XYZ),
-    *(Requirement(f"f1_d2_{x}", "output", "rad/s3", TRUTH, False, _U + _D) for x in XYZ),
-    *(Requirement(f"f2_{x}", "output", "N.m", TRUTH, False, _U + _D) for x in XYZ),
-    *(Requirement(f"f2_d1_{x}", "output", "N.m/s", TRUTH, False, _U + _D) for x in XYZ),
-    *(Requirement(f"f3_{x}", "output", "N.m", TRUTH, False, _U + _D) for x in XYZ),
+    *(Requirement(f"f1_{x}", "output", "rad/s", TRUTH, False) for x in XYZ),
+    *(Requirement(f"f1_d1_{x}", "output", "rad/s2", TRUTH, False) for x in XYZ),
+    *(Requirement(f"f1_d2_{x}", "output", "rad/s3", TRUTH, False) for x in XYZ),
+    *(Requirement(f"f2_{x}", "output", "N.m", TRUTH, False) for x in XYZ),
+    *(Requirement(f"f2_d1_{x}", "output", "N.m/s", TRUTH, False) for x in XYZ),
+    *(Requirement(f"f3_{x}", "output", "N.m", TRUTH, False) for x in XYZ),
     *(Requirement(f"J_{x}", "parameter", "kg.m2", PARAMETERS, False) for x in XYZ),
     Requirement("T_a", "parameter", "s", PARAMETERS, False),
     Requirement("t_d", "parameter", "s", PARAMETERS, False),
@@ -209,18 +208,16 @@ def check_model_description(md: ModelDescription) -> list[Finding]:
         if r.section == ENVIRONMENT and r.name.split(".")[1].startswith(("rms", "angle", "rate", "torque")):
             if v.start is None or float(v.start) != 0.0:
                 problems.append(f"start is {v.start}, not 0: noise and gusts are off by default")
-        if r.causality == "output" and r.may_depend_on is not None:
-            if r.name not in md.output_dependencies:
-                problems.append("not listed in ModelStructure/Outputs")
-            else:
-                deps = md.output_dependencies[r.name]
-                if deps is None:
-                    problems.append("no dependencies attribute, which FMI reads as a feedthrough from every input")
-                else:
-                    extra = [d for d in deps if d not in r.may_depend_on]
-                    if extra:
-                        problems.append(f"declares a direct dependency on {', '.join(extra)}"
-                                        + (" (a measured output must not feed through)" if r.section == MEASURED else ""))
+        if r.causality == "output" and r.name not in md.output_dependencies:
+            problems.append("not listed in ModelStructure/Outputs")
+        elif r.causality == "output" and r.may_depend_on is not None:
+            deps = md.output_dependencies[r.name]
+            if deps is None:
+                problems.append("no dependencies attribute, which FMI reads as a feedthrough from every input")
+            elif any(d not in r.may_depend_on for d in deps):
+                extra = [d for d in deps if d not in r.may_depend_on]
+                problems.append(f"declares a direct dependency on {', '.join(extra)}"
+                                + (" (a measured output must not feed through)" if r.section == MEASURED else ""))
         add(label, problems, r.section)
     # Extra inputs are allowed when their start values change nothing, which only the dynamic
     # checks can tell; they must at least have a start value.

@@ -83,6 +83,13 @@ def test_our_plant_conforms():
     assert len(re.findall(r"^PASS ", out, re.M)) >= 60, out
 
 
+def test_the_rotor_level_plant_conforms_unchanged():
+    rc, out = check(FMU_DIR / "QuadrotorRotorPlant.fmu")
+    assert rc == 0 and not failures(out), out
+    # Extra inputs (its collective thrust) and truth outputs that depend on them are allowed.
+    assert "PASS  extra inputs have start values" in out
+
+
 def test_an_independently_written_plant_conforms(python_plant):
     rc, out = check(python_plant)
     assert rc == 0 and not failures(out), out
