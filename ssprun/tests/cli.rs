@@ -238,8 +238,21 @@ fn one_row_per_communication_point_the_last_exactly_at_the_stop_time() {
     let rows = csv(&path);
     let times: Vec<&str> = rows[1..].iter().map(|r| r[0].as_str()).collect();
     assert_eq!(times, ["0", "0.1", "0.2", "0.25"]);
-    // Every output by default: 12 reference, 30 controller, 27 plant.
-    assert_eq!(rows[0].len(), 1 + 12 + 30 + 27);
+    // Every output by default, of the three FMUs, as their committed model descriptions count them.
+    let outputs: usize = [
+        "AttitudeReference",
+        "HosmdoAttitudeController",
+        "QuadrotorAttitudePlant",
+    ]
+    .iter()
+    .map(|m| {
+        let path = format!("{}/../modelDescription/{m}.xml", env!("CARGO_MANIFEST_DIR"));
+        let xml = std::fs::read_to_string(&path).unwrap();
+        xml.matches("causality=\"output\"").count()
+    })
+    .sum();
+    assert!(outputs > 60, "{outputs}");
+    assert_eq!(rows[0].len(), 1 + outputs);
     assert_eq!(rows[0][1], "reference.phi_ref");
     assert!(rows.iter().all(|r| r.len() == rows[0].len()));
 
@@ -264,7 +277,8 @@ fn info_lists_variables_enumeration_items_connections_and_bindings() {
         "reduced = 2",
         "virtual_sensor = 2",
         "controller.u_x -> plant.u_x",
-        "resources/plant.ssv bound to plant: 19 values",
+        // The plant's set holds the scenario alone (a swapped plant keeps its own parameters).
+        "resources/plant.ssv bound to plant: 3 values",
         "d_tau_y = -0.05 N.m",
         "step 0.001 s (osp:FixedStepAlgorithm)",
     ] {
