@@ -5,7 +5,7 @@ use fmi2_export::{
     DefaultExperiment, Dependencies, Fmi2Model, ModelInfo, ParamBounds, Point, Step, StepError,
     TableBuilder, Time, Values, Vr,
 };
-use plant_environment::{range as env_range, GustParams, NoiseParams, SensorNoise};
+use plant_environment::{EnvironmentVars, SensorNoise};
 use serde::{Deserialize, Serialize};
 
 use crate::physics::{
@@ -40,14 +40,8 @@ pub struct Vars {
     tau_0: [Vr; 3],
     delay_capacity: Vr,
     max_step: Vr,
-    /// `noise.angle_std`, `noise.rate_std`, `noise.torque_std`.
-    noise_std: [Vr; 3],
-    noise_seed: Vr,
-    gust_rms: [Vr; 3],
-    gust_f_min: Vr,
-    gust_f_max: Vr,
-    gust_components: Vr,
-    gust_seed: Vr,
+    /// `noise.*`, `gust.*`.
+    environment: EnvironmentVars,
     /// The Euler angles without sensor noise, for judging the tracking.
     attitude_true: [Vr; 3],
 }
@@ -107,43 +101,8 @@ fn plant_params(vars: &Vars, v: &Values) -> PlantParams {
         tau_z_0,
         max_step: v.real(vars.max_step),
         delay_capacity: v.integer(vars.delay_capacity),
-        gust: GustParams {
-            rms: v.real3(&vars.gust_rms),
-            f_min: v.real(vars.gust_f_min),
-            f_max: v.real(vars.gust_f_max),
-            components: v.integer(vars.gust_components),
-            seed: v.integer(vars.gust_seed),
-        },
+        gust: vars.environment.gust_params(v),
     }
-}
-
-/// The sensor noise's parameters as the variables hold them.
-fn noise_params(vars: &Vars, v: &Values) -> NoiseParams {
-    let [angle_std, rate_std, torque_std] = v.real3(&vars.noise_std);
-    NoiseParams {
-        angle_std,
-        rate_std,
-        torque_std,
-        seed: v.integer(vars.noise_seed),
-    }
-}
-
-/// `measured` plus the noise of its channels at `time_ticks`; a channel whose standard
-/// deviation is 0 is left exactly as it is.
-fn with_noise(
-    noise: &SensorNoise,
-    time_ticks: i64,
-    first_channel: usize,
-    measured: [f64; 3],
-) -> [f64; 3] {
-    std::array::from_fn(|i| {
-        let channel = first_channel + i;
-        if noise.std_dev(channel) == 0.0 {
-            measured[i]
-        } else {
-            measured[i] + noise.sample(time_ticks, channel)
-        }
-    })
 }
 
 impl Fmi2Model for PlantFmu {
@@ -338,88 +297,7 @@ impl Fmi2Model for PlantFmu {
                  {MAX_SUBSTEPS_PER_STEP} sub-steps (h / max_step plus one per delay breakpoint)"
             ),
         );
-        let noise = NoiseParams::default();
-        let noise_std = each(|i| {
-            let (name, unit, r, what) = [
-                (
-                    "noise.angle_std",
-                    "rad",
-                    env_range::ANGLE_STD,
-                    "phi, theta, psi",
-                ),
-                (
-                    "noise.rate_std",
-                    "rad/s",
-                    env_range::RATE_STD,
-                    "omega_x, omega_y, omega_z",
-                ),
-                (
-                    "noise.torque_std",
-                    "N.m",
-                    env_range::TORQUE_STD,
-                    "tau_x, tau_y, tau_z",
-                ),
-            ][i];
-            t.real_parameter(
-                name,
-                unit,
-                0.0,
-                bounds(r),
-                &format!(
-                    "standard deviation of the Gaussian noise added to the measured {what} at \
-                     each communication point (0 = off)"
-                ),
-            )
-        });
-        let noise_seed = t.integer_parameter(
-            "noise.seed",
-            noise.seed,
-            env_range::SEED.0,
-            env_range::SEED.1,
-            "seed of the sensor noise: a sample depends only on it, the time and the channel",
-        );
-        let gust = GustParams::default();
-        let gust_rms = each(|i| {
-            t.real_parameter(
-                &format!("gust.rms_{}", AXES[i]),
-                "N.m",
-                0.0,
-                bounds(env_range::GUST_RMS),
-                &format!(
-                    "RMS of the gust torque added to d_tau_{} inside the integrator (0 = off)",
-                    AXES[i]
-                ),
-            )
-        });
-        let gust_f_min = t.real_parameter(
-            "gust.f_min",
-            "Hz",
-            gust.f_min,
-            bounds(env_range::GUST_F_MIN),
-            "lower edge of the gust's band (below gust.f_max)",
-        );
-        let gust_f_max = t.real_parameter(
-            "gust.f_max",
-            "Hz",
-            gust.f_max,
-            bounds(env_range::GUST_F_MAX),
-            "upper edge of the gust's band",
-        );
-        let gust_components = t.integer_parameter(
-            "gust.components",
-            gust.components,
-            env_range::GUST_COMPONENTS.0,
-            env_range::GUST_COMPONENTS.1,
-            "sinusoids per axis in the gust, one at a seeded frequency in each equal slice of \
-             the band",
-        );
-        let gust_seed = t.integer_parameter(
-            "gust.seed",
-            gust.seed,
-            env_range::SEED.0,
-            env_range::SEED.1,
-            "seed of the gust's frequencies and phases",
-        );
+        let environment = EnvironmentVars::declare(t);
         let attitude_true = each(|i| {
             let n = ["phi", "theta", "psi"][i];
             t.real_output(
@@ -449,13 +327,7 @@ impl Fmi2Model for PlantFmu {
             tau_0,
             delay_capacity,
             max_step,
-            noise_std,
-            noise_seed,
-            gust_rms,
-            gust_f_min,
-            gust_f_max,
-            gust_components,
-            gust_seed,
+            environment,
             attitude_true,
         }
     }
@@ -463,7 +335,8 @@ impl Fmi2Model for PlantFmu {
     fn instantiate(vars: &Vars, v: &Values, start: Time) -> Result<Self, String> {
         let params = plant_params(vars, v);
         let plant = QuadrotorPlant::new(params, start.ticks()).map_err(|e| e.to_string())?;
-        let noise = SensorNoise::new(noise_params(vars, v)).map_err(|e| e.to_string())?;
+        let noise =
+            SensorNoise::new(vars.environment.noise_params(v)).map_err(|e| e.to_string())?;
         Ok(PlantFmu { plant, noise })
     }
 
@@ -477,12 +350,9 @@ impl Fmi2Model for PlantFmu {
         let ticks = point.time.ticks();
         let noise = &self.noise;
         v.set_real3(&vars.attitude_true, [x[0], x[1], x[2]]);
-        v.set_real3(
-            &vars.attitude,
-            with_noise(noise, ticks, 0, [x[0], x[1], x[2]]),
-        );
-        v.set_real3(&vars.omega, with_noise(noise, ticks, 3, [x[3], x[4], x[5]]));
-        v.set_real3(&vars.tau, with_noise(noise, ticks, 6, [x[6], x[7], x[8]]));
+        v.set_real3(&vars.attitude, noise.measured(ticks, 0, [x[0], x[1], x[2]]));
+        v.set_real3(&vars.omega, noise.measured(ticks, 3, [x[3], x[4], x[5]]));
+        v.set_real3(&vars.tau, noise.measured(ticks, 6, [x[6], x[7], x[8]]));
         let truth = self
             .plant
             .checked_truth(v.real3(&vars.u), v.real3(&vars.d_tau))
@@ -518,7 +388,7 @@ impl Fmi2Model for PlantFmu {
     }
 
     fn validate_restored(&self, vars: &Vars, v: &Values, now: Time) -> Result<(), String> {
-        if *self.noise.params() != noise_params(vars, v) {
+        if *self.noise.params() != vars.environment.noise_params(v) {
             return Err(
                 "the noise state was built with other noise.* parameters than they hold".into(),
             );
@@ -567,10 +437,11 @@ mod tests {
             ] {
                 let mut v = start.clone();
                 // The band's other edge at its far end, so that only this value is judged.
+                let [f_min, f_max] = vars.environment.gust_band;
                 if var.name == "gust.f_min" {
-                    v.set_real(vars.gust_f_max, env_range::GUST_F_MAX.1);
+                    v.set_real(f_max, plant_environment::range::GUST_F_MAX.1);
                 } else if var.name == "gust.f_max" {
-                    v.set_real(vars.gust_f_min, env_range::GUST_F_MIN.0);
+                    v.set_real(f_min, plant_environment::range::GUST_F_MIN.0);
                 }
                 v.set_real(vr, value);
                 let table_says = table.check_value(var, value);

@@ -20,10 +20,14 @@ extern crate std;
 
 mod counter;
 mod error;
+#[cfg(feature = "fmi")]
+mod fmi;
 mod gust;
 mod noise;
 pub mod range;
 
 pub use error::EnvError;
+#[cfg(feature = "fmi")]
+pub use fmi::EnvironmentVars;
 pub use gust::{Gust, GustParams, GustSample, MAX_GUST_COMPONENTS};
 pub use noise::{NoiseParams, SensorNoise, CHANNELS};

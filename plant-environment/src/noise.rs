@@ -110,6 +110,19 @@ impl SensorNoise {
         }
     }
 
+    /// Three measured values of channels `first_channel ..` with their noise at `time_ticks`;
+    /// a channel whose standard deviation is 0 is returned exactly as it is.
+    pub fn measured(&self, time_ticks: i64, first_channel: usize, values: [f64; 3]) -> [f64; 3] {
+        core::array::from_fn(|i| {
+            let channel = first_channel + i;
+            if self.std_dev(channel) == 0.0 {
+                values[i]
+            } else {
+                values[i] + self.sample(time_ticks, channel)
+            }
+        })
+    }
+
     /// [`Self::sample`] for every channel, in the order of [`CHANNELS`].
     pub fn samples(&self, time_ticks: i64) -> [f64; CHANNELS] {
         core::array::from_fn(|channel| self.sample(time_ticks, channel))
@@ -218,6 +231,21 @@ mod tests {
         let s = angles_only.samples(MS);
         assert!(s[..3].iter().all(|v| *v != 0.0));
         assert_eq!(&s[3..], &[0.0; 6]);
+    }
+
+    #[test]
+    fn measured_values_pass_untouched_where_the_noise_is_off() {
+        let angles_only = SensorNoise::new(NoiseParams {
+            angle_std: 1e-3,
+            ..NoiseParams::default()
+        })
+        .unwrap();
+        let rates = [-0.0, 1.5, f64::MIN_POSITIVE];
+        let same = angles_only.measured(MS, 3, rates);
+        assert_eq!(same.map(f64::to_bits), rates.map(f64::to_bits));
+        let noisy = angles_only.measured(MS, 0, [0.1, 0.2, 0.3]);
+        let expect = [0, 1, 2].map(|i| [0.1, 0.2, 0.3][i] + angles_only.sample(MS, i));
+        assert_eq!(noisy, expect);
     }
 
     #[test]
