@@ -21,6 +21,7 @@ use fmi2_export::in_process::{check, InProcess};
 use fmi2_export::sys::fmi2ValueReference;
 use fmu_plant::fmu::PlantFmu;
 use fmu_plant::physics::{PlantParams, QuadrotorPlant, TICKS_PER_SECOND};
+use plant_environment::GustParams;
 
 const H: f64 = 1e-3;
 const H_TICKS: i64 = TICKS_PER_SECOND / 1000;
@@ -108,10 +109,21 @@ fn bench(c: &mut Criterion) {
         assert!(y.iter().all(|v| v.is_finite() && v.abs() < 1.0), "{y:?}");
     }
 
-    {
-        let mut plant = QuadrotorPlant::new(PlantParams::default(), 0).unwrap();
+    // The gust adds 16 sinusoids per axis at each of the 4 RK4 stages of every sub-step.
+    let gust = PlantParams {
+        gust: GustParams {
+            rms: [0.03; 3],
+            ..GustParams::default()
+        },
+        ..PlantParams::default()
+    };
+    for (name, params) in [
+        ("physics/step", PlantParams::default()),
+        ("physics/step+gust", gust),
+    ] {
+        let mut plant = QuadrotorPlant::new(params, 0).unwrap();
         let mut k = 0i64;
-        g.bench_function("physics/step", |b| {
+        g.bench_function(name, |b| {
             b.iter(|| {
                 let u = law(&cmds[k as usize % N_CMD], plant.state());
                 plant
@@ -121,7 +133,7 @@ fn bench(c: &mut Criterion) {
                 black_box(plant.state());
             })
         });
-        println!("physics: {k} steps, final state {:?}", plant.state());
+        println!("{name}: {k} steps, final state {:?}", plant.state());
         assert!(plant.state().iter().all(|v| v.is_finite() && v.abs() < 1.0));
     }
 
