@@ -165,7 +165,13 @@ def test_controller_gain_rule_levant_betas_follow_the_formula():
 
 @pytest.mark.parametrize("preset", ["paper", "noise", "gusts"])
 def test_presets_load_and_are_used_as_written(preset):
-    values = tune.read_ssv(PRESETS / f"{preset}.ssv")
+    from fmpy.ssp.ssd import read_ssv
+
+    path = PRESETS / f"{preset}.ssv"
+    values = tune.read_ssv(path)
+    # Valid SSV 1.0 (FMPy checks it against the standard's schema), read the same by FMPy.
+    standard = read_ssv(str(path), validate=True)
+    assert {p.name: float(p.value) for p in standard.parameters} == values
     betas = {n: v for n, v in values.items() if ".beta" in n}
     assert len(betas) == 30 and len(values) == 39, sorted(values)
     got = controller_outputs(values, [f"{n}_used" for n in betas])
