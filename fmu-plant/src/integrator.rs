@@ -70,9 +70,19 @@ pub(crate) fn integrate_piece(
     let g_half = -(-0.5 * dt / m.t_a).exp_m1();
     let g_full = -(-dt / m.t_a).exp_m1();
     let t0_s = physics::ticks_to_seconds(t0);
+    // The stage times from the piece's start, so that a sub-step's end is the next one's start
+    // to the bit and its disturbance (a gust costs one sine per component) is computed once.
+    let at = |steps: f64| t0_s + steps * dt;
+    let mut d_start = forcing.disturbance(t0_s);
     for i in 0..n {
-        let time_s = t0_s + i as f64 * dt;
-        rk4_substep(x, dt, g_half, g_full, m, forcing, time_s).map_err(|e| match e {
+        let time_s = at(i as f64);
+        let d = [
+            d_start,
+            forcing.disturbance(at(i as f64 + 0.5)),
+            forcing.disturbance(at((i + 1) as f64)),
+        ];
+        d_start = d[2];
+        rk4_substep(x, dt, g_half, g_full, m, forcing.u, d, time_s).map_err(|e| match e {
             PlantError::NonFiniteState { time_s, .. } => PlantError::NonFiniteState {
                 time_s,
                 u_delayed: forcing.u,
@@ -101,21 +111,16 @@ fn rk4_substep(
     g_half: f64,
     g_full: f64,
     m: &Model,
-    forcing: &Forcing,
+    u: [f64; 3],
+    [d0, d_mid, d_end]: [[f64; 3]; 3],
     time_s: f64,
 ) -> Result<(), PlantError> {
-    let u = forcing.u;
     let tau0 = [x[6], x[7], x[8]];
     let tau_mid: [f64; 3] = std::array::from_fn(|i| tau0[i] + (u[i] - tau0[i]) * g_half);
     let tau_end: [f64; 3] = std::array::from_fn(|i| tau0[i] + (u[i] - tau0[i]) * g_full);
     let y0 = [x[0], x[1], x[2], x[3], x[4], x[5]];
     // The start state passed the same checks, so its cos(theta) is away from zero.
     let sign0 = x[1].cos().signum();
-    let (d0, d_mid, d_end) = (
-        forcing.disturbance(time_s),
-        forcing.disturbance(time_s + 0.5 * dt),
-        forcing.disturbance(time_s + dt),
-    );
     let rates = |y: &[f64; 6], tau: &[f64; 3], d: [f64; 3]| rates(y, tau, m, d, sign0, dt, time_s);
 
     let k1 = rates(&y0, &tau0, d0)?;

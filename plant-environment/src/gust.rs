@@ -176,13 +176,32 @@ impl Gust {
     }
 
     /// All three at `t` seconds, bit-identical to [`Self::torque`], [`Self::torque_d1`] and
-    /// [`Self::torque_d2`].
+    /// [`Self::torque_d2`] (the same sums in the same order), each sine and cosine computed once.
     pub fn sample(&self, t: f64) -> GustSample {
-        GustSample {
-            torque: self.torque(t),
-            torque_d1: self.torque_d1(t),
-            torque_d2: self.torque_d2(t),
+        let mut s = GustSample {
+            torque: [0.0; 3],
+            torque_d1: [0.0; 3],
+            torque_d2: [0.0; 3],
+        };
+        for axis in 0..3 {
+            let a = self.amplitude[axis];
+            if a == 0.0 {
+                continue;
+            }
+            let (mut d0, mut d1, mut d2) = (0.0, 0.0, 0.0);
+            for k in 0..self.params.components as usize {
+                let w = self.omega[axis][k];
+                let x = w * t + self.phase[axis][k];
+                let sin = libm::sin(x);
+                d0 += sin;
+                d1 += w * libm::cos(x);
+                d2 += -(w * w) * sin;
+            }
+            s.torque[axis] = a * d0;
+            s.torque_d1[axis] = a * d1;
+            s.torque_d2[axis] = a * d2;
         }
+        s
     }
 }
 
@@ -261,6 +280,9 @@ mod tests {
         let h = 1e-4;
         for t in [0.0, 1.234, 45.6] {
             let s = g.sample(t);
+            assert_eq!(s.torque, g.torque(t));
+            assert_eq!(s.torque_d1, g.torque_d1(t));
+            assert_eq!(s.torque_d2, g.torque_d2(t));
             let (d1, d2) = (s.torque_d1, s.torque_d2);
             let (p, m) = (g.torque(t + h), g.torque(t - h));
             let (p1, m1) = (g.torque_d1(t + h), g.torque_d1(t - h));
