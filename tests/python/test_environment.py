@@ -1,8 +1,8 @@
 """The plant's sensor noise and gusts, the controller's gain rule and the presets, through the
 packaged FMUs (FMPy, the plain master of scripts/cosim.py).
 
-Fast: open-loop plant runs of a few thousand steps and closed loops of 10 s (about 20 s in all
-on an idle core). Needs target/fmu (`cargo xtask dist`).
+Fast: open-loop plant runs of a few thousand steps and two closed loops of 10 s (12-35 s in all,
+measured on a loaded 2-core machine). Needs target/fmu (`cargo xtask dist`).
 """
 
 from __future__ import annotations
