@@ -172,6 +172,38 @@ fn an_fmu_error_names_the_instance_the_call_the_time_and_the_fmus_message() {
         "{err}"
     );
     assert!(err.contains("J_x = -1: must be >="), "{err}");
+
+    // A step the plant refuses (gimbal lock under a disturbance the saturated command cannot
+    // hold): the error names the step, and the rows up to it are in the CSV.
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("lock.csv");
+    let out = ssprun(&[
+        "run",
+        ssp.to_str().unwrap(),
+        "--set",
+        "plant.d_tau_y=20",
+        "--set",
+        "controller.u_max=0.01",
+        "--stop",
+        "5",
+        "--signals",
+        "plant.theta",
+        "--output",
+        path.to_str().unwrap(),
+        "--quiet",
+    ]);
+    assert_eq!(out.status.code(), Some(4), "{}", stderr(&out));
+    let err = stderr(&out);
+    let rows = csv(&path);
+    let last = &rows[rows.len() - 1][0];
+    assert!(
+        err.contains(&format!(
+            "plant: fmi2DoStep at t = {last} s returned fmi2Discard; the FMU logged: "
+        )),
+        "{err} (last row at {last})"
+    );
+    assert!(err.contains("gimbal lock"), "{err}");
+    assert!(rows.len() > 10 && last.parse::<f64>().unwrap() < 5.0);
 }
 
 #[test]

@@ -50,6 +50,16 @@ def test_gauss_seidel_is_cosim_py_bit_for_bit(bound, mode, disc):
     assert np.array_equal(explicit.measured, ours.measured)
 
 
+def test_a_refused_step_ends_the_run_where_cosim_py_ends_it():
+    # gimbal lock: a disturbance the saturated command cannot hold
+    args = dict(step=1e-3, stop=5.0, controller={"u_max": 0.01}, plant={"d_tau_y": 20.0})
+    ours = ssprun_master.run_closed_loop(**args, prefer="debug")
+    theirs = cosim.run_closed_loop(**args)
+    assert theirs.diverged_at is not None and ours.diverged_at == theirs.diverged_at
+    assert "gimbal lock" in ours.meta["stop_reason"]
+    assert np.array_equal(ours.time, theirs.time) and np.array_equal(ours.measured, theirs.measured)
+
+
 def test_jacobi_is_the_plain_jacobi_loop_bit_for_bit(bound, tmp_path, monkeypatch):
     monkeypatch.setattr(cross, "STOP", STOP)
     loop = cross._jacobi_loop(bound, "initial-outputs")
