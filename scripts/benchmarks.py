@@ -9,7 +9,11 @@ apart from stepping, and written as a Markdown table (out/benchmarks.md) with ra
   run minus that;
 * libcosim (libcosimpy): loading = the call minus `simulate_until`.
 
-Each figure is the minimum over ``--repeat`` runs (the machine's load only ever adds time).
+A second table gives the latency distribution of each FMU's ``fmi2DoStep`` over the whole
+scenario per controller discretization, from ssprun's ``--realtime`` statistics (paced so fast
+that it never waits).
+
+Each figure of the first table is the minimum over ``--repeat`` runs (the machine's load only ever adds time).
 ``--fine`` adds the 0.1 ms step. The Criterion bench `cargo bench -p ssprun --bench stepping`
 gives ssprun's loop against a hand-written loop over the same binaries (the floor).
 
@@ -81,6 +85,24 @@ def measure(step: float, repeat: int) -> list[tuple[str, float, float]]:
     return rows
 
 
+def do_step_latency(disc: str) -> dict[str, list[float]]:
+    """{component: [median, p99, p99.9, max] of its fmi2DoStep in us} over 50 s at 1 ms."""
+    cmd = [str(ssprun_master.binary("release")), "run", str(ssprun_master.SSP), "--realtime", "1e9",
+           "--set", f"controller.discretization={disc}", "--quiet"]
+    out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
+    rows = re.findall(r"^(\w+) fmi2DoStep\s+([\d.]+)\s+([\d.]+)\s+([\d.]+)\s+([\d.]+)$", out, re.M)
+    return {name: [float(x) for x in values] for name, *values in rows}
+
+
+def latency_table() -> str:
+    lines = ["fmi2DoStep latency over 50 s at 1 ms (us; ssprun --realtime statistics):", "",
+             "| controller discretization | FMU | median | p99 | p99.9 | max |", "|---|---|---|---|---|---|"]
+    for disc in cosim.DISCRETIZATIONS:
+        for name, (med, p99, p999, mx) in do_step_latency(disc).items():
+            lines.append(f"| {disc} | {name} | {med:.2f} | {p99:.2f} | {p999:.2f} | {mx:.1f} |")
+    return "\n".join(lines) + "\n"
+
+
 def table(step: float, rows: list[tuple[str, float, float]]) -> str:
     steps = int(round(STOP / step))
     base = rows[0][2]
@@ -105,6 +127,7 @@ def main() -> None:
     for step in [1e-3] + ([1e-4] if args.fine else []):
         print(f"step {step * 1e3:g} ms:", file=sys.stderr, flush=True)
         text += table(step, measure(step, args.repeat)) + "\n"
+    text += latency_table()
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(text)
     print(text, end="")
