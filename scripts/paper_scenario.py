@@ -4,8 +4,9 @@
 Couples AttitudeReference, HosmdoAttitudeController and QuadrotorAttitudePlant in the
 Gauss-Seidel order of ``cosim.py`` (the controller's command at t_k is computed from the
 samples of t_k), run by the native master ``ssprun`` on the SSP (``--master fmpy``: by
-cosim.py's FMPy loop itself; both give the same numbers bit for bit), with the paper's parameter set (the FMUs' defaults) and the disturbance
-d_tau = (0.05, -0.05, 0.05) N m, for both controllers and every discretization, and
+cosim.py's FMPy loop itself; both give the same numbers bit for bit), with the paper's
+parameter set (the FMUs' defaults) and the disturbance d_tau = (0.05, -0.05, 0.05) N m, for
+both controllers and every discretization, and
 
 * prints Table 2 beside the paper's values (RMS of the tracking errors over 40-50 s, deg);
 * reproduces the paper's explicit-Euler figures at a 0.1 ms step (median and spread of five
@@ -189,7 +190,7 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=1, help="noise seed")
     ap.add_argument("--out", type=pathlib.Path, default=cosim.ROOT / "out", help="folder for the figures")
     ap.add_argument("--no-reproduction", action="store_true",
-                    help="skip the five explicit-Euler runs at 0.1 ms (about 2 minutes)")
+                    help="skip the five explicit-Euler runs at 0.1 ms (seconds each with ssprun, minutes with fmpy)")
     ap.add_argument("--master", choices=["ssprun", "fmpy"], default="ssprun",
                     help="ssprun (native, default) or fmpy (cosim.py's loop); the same numbers")
     args = ap.parse_args()
