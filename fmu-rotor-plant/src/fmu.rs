@@ -47,6 +47,8 @@ pub struct Vars {
     f1_d1: [Vr; 3],
     f1_d2: [Vr; 3],
     f2_d1: [Vr; 3],
+    /// The Euler angles without sensor noise.
+    attitude_true: [Vr; 3],
     rotor_speed: [Vr; 4],
     rotor_thrust: [Vr; 4],
     saturated: [Vr; 3],
@@ -324,21 +326,31 @@ impl Fmi2Model for RotorPlantFmu {
             t.real_output(name, unit, Dependencies::None, desc)
         };
         let attitude = [
-            state(t, "phi", "rad", "Euler angle phi (ZYX)"),
+            state(
+                t,
+                "phi",
+                "rad",
+                "Euler angle phi (ZYX), measured: with noise.angle_std",
+            ),
             state(
                 t,
                 "theta",
                 "rad",
-                "Euler angle theta (ZYX), in [-90, 90] deg",
+                "Euler angle theta (ZYX) in [-90, 90] deg, measured: with noise.angle_std",
             ),
-            state(t, "psi", "rad", "Euler angle psi (ZYX)"),
+            state(
+                t,
+                "psi",
+                "rad",
+                "Euler angle psi (ZYX), measured: with noise.angle_std",
+            ),
         ];
         let omega = each3(|a| {
             state(
                 t,
                 &format!("omega_{a}"),
                 "rad/s",
-                &format!("body rate about {a}"),
+                &format!("body rate about {a}, measured: with noise.rate_std"),
             )
         });
         let tau = each3(|a| {
@@ -346,7 +358,7 @@ impl Fmi2Model for RotorPlantFmu {
                 t,
                 &format!("tau_{a}"),
                 "N.m",
-                &format!("torque the rotors deliver about {a} (thrust moments and drag)"),
+                &format!("torque the rotors deliver about {a} (thrust moments and drag), measured: with noise.torque_std"),
             )
         });
         let f1 = each3(|a| {
@@ -406,6 +418,14 @@ impl Fmi2Model for RotorPlantFmu {
                 "N.m/s",
                 &all,
                 "time derivative of f2, d_tau held",
+            )
+        });
+        let attitude_true = ["phi", "theta", "psi"].map(|n| {
+            state(
+                t,
+                &format!("{n}_true"),
+                "rad",
+                &format!("Euler angle {n} without sensor noise: what tracking is judged on"),
             )
         });
         let rotor_speed = std::array::from_fn(|i| {
@@ -472,6 +492,7 @@ impl Fmi2Model for RotorPlantFmu {
             f1_d1,
             f1_d2,
             f2_d1,
+            attitude_true,
             rotor_speed,
             rotor_thrust,
             saturated,
@@ -499,6 +520,7 @@ impl Fmi2Model for RotorPlantFmu {
         v.set_real3(&vars.attitude, [m[0], m[1], m[2]]);
         v.set_real3(&vars.omega, [m[3], m[4], m[5]]);
         v.set_real3(&vars.tau, [m[6], m[7], m[8]]);
+        v.set_real3(&vars.attitude_true, p.attitude());
         let i = inputs(vars, v);
         let truth = p.truth(&i).map_err(|e| e.to_string())?;
         v.set_real3(&vars.f1, truth.f1);
