@@ -71,10 +71,14 @@ def open_loop(fmu_name: str, params: dict, seconds: float, h: float = 1e-3) -> n
 def test_with_foptd_rotors_it_is_the_attitude_plant():
     """Rotors with a first-order thrust response of T_a, equal up and down, and t_d: inside the
     thrust limits the mixing is linear and exact, so the delivered torque is the FOPTD's; the
-    quaternion and the Euler-angle integrations agree to the RK4 error."""
+    quaternion and the Euler-angle integrations agree to the RK4 error, with sensor noise and a
+    gust on."""
     variables(ROTOR_PLANT)
     shared = {"phi_0": 0.2, "theta_0": -0.3, "psi_0": 0.1, "omega_x_0": 0.5, "omega_y_0": -0.4,
-              "omega_z_0": 0.3, **cosim.PAPER_DISTURBANCE}
+              "omega_z_0": 0.3, **cosim.PAPER_DISTURBANCE,
+              # The shared environment too: the same noise samples and gust in both plants.
+              "noise.angle_std": 1e-4, "noise.rate_std": 1e-3, "noise.torque_std": 1e-4, "noise.seed": 3,
+              "gust.rms_x": 0.02, "gust.rms_y": 0.01, "gust.rms_z": 0.03, "gust.seed": 8}
     foptd = open_loop("QuadrotorAttitudePlant", shared, 3.0)
     rotor = {**shared, "rotor.response": 2, "rotor.T_up": 0.1, "rotor.T_down": 0.1}
     with_rotors = open_loop(ROTOR_PLANT, rotor, 3.0)
