@@ -298,3 +298,15 @@ def test_the_main_jobs_native_master_runs_a_swapped_plant_as_cosim_does(python_p
     assert ours.diverged_at is None and theirs.diverged_at is None
     assert np.array_equal(ours.measured, theirs.measured) and np.array_equal(ours.command, theirs.command)
     assert np.all(np.isnan(ours.truth)) and set(ours.meta["missing_truth"]) == set(cosim.TRUTH)
+
+
+def test_the_rotor_plant_in_the_papers_loop_gives_the_figures_the_readme_states():
+    import ssprun_master
+
+    rotor = FMU_DIR / "QuadrotorRotorPlant.fmu"
+    proposed = ssprun_master.run_closed_loop(plant_fmu=rotor, tracking_only=True).rms_deg()
+    reduced = ssprun_master.run_closed_loop(plant_fmu=rotor, tracking_only=True,
+                                            controller={"mode": cosim.MODES["reduced"]}).rms_deg()
+    assert np.allclose(proposed, [1.40e-4, 3.96e-5, 4.92e-5], rtol=0.02), proposed
+    # The reduced controller's comparison holds: it is far worse, as on the first-order plant.
+    assert np.all(reduced > 50 * proposed), reduced / proposed
