@@ -14,6 +14,8 @@ pub enum Error {
     Fmu(FmuFailure),
     /// Reading or writing a file failed (exit 5).
     Io(String),
+    /// A `--limit` was exceeded: the run stopped there, the rows up to that point written (exit 6).
+    Limit(String),
 }
 
 impl Error {
@@ -24,6 +26,7 @@ impl Error {
             Error::Model(_) => 3,
             Error::Fmu(_) => 4,
             Error::Io(_) => 5,
+            Error::Limit(_) => 6,
         }
     }
 }
@@ -31,7 +34,7 @@ impl Error {
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Error::Usage(m) | Error::Model(m) | Error::Io(m) => f.write_str(m),
+            Error::Usage(m) | Error::Model(m) | Error::Io(m) | Error::Limit(m) => f.write_str(m),
             Error::Fmu(e) => e.fmt(f),
         }
     }

@@ -18,6 +18,7 @@ pub mod fmu_log;
 pub mod info;
 pub mod master;
 pub mod model_description;
+pub mod npy;
 pub mod pacing;
 pub mod ssp;
 pub mod system;

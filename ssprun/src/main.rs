@@ -10,6 +10,7 @@ use clap::{Parser, Subcommand, ValueEnum};
 
 use ssprun::csv::CsvRecorder;
 use ssprun::master::{NoRecorder, Recorder};
+use ssprun::npy::NpyRecorder;
 use ssprun::pacing::Pacer;
 use ssprun::{check, fmu_log, info, Algorithm, Error, Settings, Simulation, System};
 
@@ -65,12 +66,17 @@ struct RunArgs {
     /// Override a binding: COMPONENT.VARIABLE=VALUE, Enumerations by item name; repeatable.
     #[arg(long = "set", value_name = "C.V=VALUE")]
     set: Vec<String>,
-    /// Write the recorded signals here as CSV (nothing is written without it).
-    #[arg(long, value_name = "FILE.csv")]
+    /// Write the recorded signals here: CSV, or a NumPy structured array if the name ends in
+    /// .npy (nothing is written without it).
+    #[arg(long, value_name = "FILE.csv|FILE.npy")]
     output: Option<PathBuf>,
     /// Comma-separated COMPONENT.VARIABLE list to record; default: every output.
     #[arg(long, value_delimiter = ',', value_name = "LIST")]
     signals: Option<Vec<String>>,
+    /// Stop the run (exit code 6) at the first point where |COMPONENT.VARIABLE| exceeds BOUND
+    /// or is not finite; repeatable.
+    #[arg(long = "limit", value_name = "C.V=BOUND")]
+    limit: Vec<String>,
     /// Pace the communication points against the wall clock, FACTOR times real time (default 1).
     #[arg(long, value_name = "FACTOR", num_args = 0..=1, default_missing_value = "1")]
     realtime: Option<f64>,
@@ -133,6 +139,11 @@ fn run(args: RunArgs) -> Result<ExitCode, Error> {
         step: args.step,
         signals: args.signals.clone(),
         record: args.output.is_some(),
+        limits: args
+            .limit
+            .iter()
+            .map(|l| parse_limit(l))
+            .collect::<Result<_, _>>()?,
     };
     let algorithm = match args.algorithm {
         AlgorithmArg::GaussSeidel => Algorithm::GaussSeidel,
@@ -140,14 +151,20 @@ fn run(args: RunArgs) -> Result<ExitCode, Error> {
     };
     let mut sim = Simulation::new(system, &settings, algorithm)?;
     let grid = *sim.grid();
-    let mut csv = match &args.output {
+    let mut output = match &args.output {
         Some(path) => {
             let file = std::fs::File::create(path)
                 .map_err(|e| Error::Io(format!("{}: {e}", path.display())))?;
             let out = BufWriter::with_capacity(1 << 20, file);
-            let rec = CsvRecorder::new(out, sim.recorded())
-                .map_err(|e| Error::Io(format!("{}: {e}", path.display())))?;
-            Some(rec)
+            let npy = path
+                .extension()
+                .is_some_and(|e| e.eq_ignore_ascii_case("npy"));
+            let rec = if npy {
+                NpyRecorder::new(out, sim.recorded()).map(Output::Npy)
+            } else {
+                CsvRecorder::new(out, sim.recorded()).map(Output::Csv)
+            };
+            Some(rec.map_err(|e| Error::Io(format!("{}: {e}", path.display())))?)
         }
         None => None,
     };
@@ -171,8 +188,9 @@ fn run(args: RunArgs) -> Result<ExitCode, Error> {
         if show_progress {
             scope.spawn(|| progress_bar(grid.steps, &done, &finished));
         }
-        let recorder: &mut dyn Recorder = match csv.as_mut() {
-            Some(r) => r,
+        let recorder: &mut dyn Recorder = match output.as_mut() {
+            Some(Output::Csv(r)) => r,
+            Some(Output::Npy(r)) => r,
             None => &mut NoRecorder,
         };
         let r = sim.run(recorder, pacer.as_mut(), Some(&done));
@@ -181,7 +199,7 @@ fn run(args: RunArgs) -> Result<ExitCode, Error> {
     });
     let stepped = stepping.elapsed();
     // Whatever happened, the rows written so far reach the file.
-    let flushed = csv.map(|c| c.finish()).transpose();
+    let flushed = output.map(Output::finish).transpose();
     outcome?;
     flushed.map_err(|e| Error::Io(format!("writing the output: {e}")))?;
     sim.terminate()?;
@@ -201,6 +219,31 @@ fn run(args: RunArgs) -> Result<ExitCode, Error> {
         print!("{}", p.report(&sim.component_names()));
     }
     Ok(ExitCode::SUCCESS)
+}
+
+type File = BufWriter<std::fs::File>;
+
+/// Where the recorded signals go.
+enum Output {
+    Csv(CsvRecorder<File>),
+    Npy(NpyRecorder<File>),
+}
+
+impl Output {
+    fn finish(self) -> std::io::Result<()> {
+        match self {
+            Output::Csv(r) => r.finish().map(drop),
+            Output::Npy(r) => r.finish().map(drop),
+        }
+    }
+}
+
+/// `C.V=BOUND` of `--limit`.
+fn parse_limit(text: &str) -> Result<(String, f64), Error> {
+    let usage = || Error::Usage(format!("--limit {text}: expected COMPONENT.VARIABLE=BOUND"));
+    let (name, bound) = text.rsplit_once('=').ok_or_else(usage)?;
+    let bound: f64 = bound.trim().parse().map_err(|_| usage())?;
+    Ok((name.trim().to_string(), bound))
 }
 
 /// A bar on stderr, shown once a run has lasted a second; the loop only stores a counter.

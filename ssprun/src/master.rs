@@ -39,6 +39,9 @@ pub struct Settings {
     pub signals: Option<Vec<String>>,
     /// Whether anything is recorded at all (without it only connected outputs are read).
     pub record: bool,
+    /// `(component.variable, bound)`: the run stops at the first point where the variable's
+    /// magnitude exceeds the bound or is not finite ([`Error::Limit`]).
+    pub limits: Vec<(String, f64)>,
 }
 
 /// The communication points: t_k = t_0 + k h for k < n, t_n = the stop time exactly. When
@@ -521,6 +524,15 @@ pub struct Simulation {
     grid: TimeGrid,
     algorithm: Algorithm,
     recorded: Vec<(String, Slot)>,
+    limits: Vec<Limit>,
+}
+
+/// A magnitude bound on a read variable.
+#[derive(Debug)]
+struct Limit {
+    name: String,
+    slot: Slot,
+    bound: f64,
 }
 
 impl Simulation {
@@ -561,7 +573,29 @@ impl Simulation {
                 out
             }
         };
-        let plan = Plan::build(&system, &record);
+        let mut limited = Vec::new();
+        for (name, bound) in &settings.limits {
+            let v = system
+                .find(name)
+                .map_err(|m| Error::Usage(format!("--limit: {m}")))?;
+            if system.variable(v).var_type.storage() == Storage::String {
+                return Err(Error::Usage(format!(
+                    "--limit: {name} is a String, which has no magnitude"
+                )));
+            }
+            if bound.is_nan() || *bound < 0.0 {
+                return Err(Error::Usage(format!(
+                    "--limit {name}={bound}: the bound must be a number >= 0"
+                )));
+            }
+            limited.push((name.clone(), v, *bound));
+        }
+        let reads: Vec<VarRef> = record
+            .iter()
+            .copied()
+            .chain(limited.iter().map(|l| l.1))
+            .collect();
+        let plan = Plan::build(&system, &reads);
         if algorithm == Algorithm::GaussSeidel {
             if let Err(cycle) = &plan.gauss_seidel {
                 return Err(Error::Model(format!(
@@ -579,6 +613,14 @@ impl Simulation {
             .iter()
             .map(|&v| (system.var_name(v), plan.slots[&v]))
             .collect();
+        let limits = limited
+            .into_iter()
+            .map(|(name, v, bound)| Limit {
+                name,
+                slot: plan.slots[&v],
+                bound,
+            })
+            .collect();
         let instances = initialize(&system, &grid)?;
         Ok(Simulation {
             instances,
@@ -588,6 +630,7 @@ impl Simulation {
             grid,
             algorithm,
             recorded,
+            limits,
         })
     }
 
@@ -629,6 +672,13 @@ impl Simulation {
             Ok(()) => Ok(()),
             Err(StepError::Call(f)) => Err(self.failure(f)),
             Err(StepError::Record(e)) => Err(Error::Io(format!("writing the output: {e}"))),
+            Err(StepError::Limit { index, value, time }) => {
+                let l = &self.limits[index];
+                Err(Error::Limit(format!(
+                    "{} = {value} exceeds the limit {} at t = {time} s",
+                    l.name, l.bound
+                )))
+            }
         }
     }
 
@@ -658,6 +708,17 @@ impl Simulation {
                 _ => plan.get_all.run(instances, values, t)?,
             }
             recorder.row(t, values).map_err(StepError::Record)?;
+            for (index, l) in self.limits.iter().enumerate() {
+                let value = values.get(l.slot);
+                // A NaN is over any bound (and an infinity over every finite one).
+                if value.is_nan() || value.abs() > l.bound {
+                    return Err(StepError::Limit {
+                        index,
+                        value,
+                        time: t,
+                    });
+                }
+            }
             if k == grid.steps {
                 break;
             }
@@ -720,6 +781,7 @@ impl Simulation {
 enum StepError {
     Call(CallFailure),
     Record(std::io::Error),
+    Limit { index: usize, value: f64, time: f64 },
 }
 
 impl From<CallFailure> for StepError {

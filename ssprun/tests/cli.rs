@@ -392,3 +392,117 @@ fn an_extra_parameter_set_binds_at_system_or_component_level() {
         stderr(&out)
     );
 }
+
+/// The records of an `.npy` file ssprun wrote: field names and rows of f64.
+fn npy(path: &std::path::Path) -> (Vec<String>, Vec<Vec<f64>>) {
+    let bytes = std::fs::read(path).unwrap();
+    assert_eq!(&bytes[..8], b"\x93NUMPY\x01\x00");
+    let len = u16::from_le_bytes([bytes[8], bytes[9]]) as usize;
+    let header = std::str::from_utf8(&bytes[10..10 + len]).unwrap();
+    assert_eq!((10 + len) % 64, 0, "{header}");
+    let names: Vec<String> = header
+        .split("('")
+        .skip(1)
+        .map(|f| f.split('\'').next().unwrap().to_string())
+        .collect();
+    let count: usize = header
+        .split("'shape': (")
+        .nth(1)
+        .and_then(|s| s.split(',').next())
+        .unwrap()
+        .parse()
+        .unwrap();
+    let data = &bytes[10 + len..];
+    assert_eq!(data.len(), count * names.len() * 8);
+    let rows = data
+        .chunks(names.len() * 8)
+        .map(|r| {
+            r.chunks(8)
+                .map(|v| f64::from_le_bytes(v.try_into().unwrap()))
+                .collect()
+        })
+        .collect();
+    (names, rows)
+}
+
+#[test]
+fn an_npy_output_holds_the_csvs_values_bit_for_bit() {
+    let dir = tempfile::tempdir().unwrap();
+    let ssp = ssp_path();
+    let run = |file: &str| {
+        let path = dir.path().join(file);
+        let out = ssprun(&[
+            "run",
+            ssp.to_str().unwrap(),
+            "--stop",
+            "0.5",
+            "--signals",
+            "plant.theta,controller.u_y,reference.theta_ref_d1",
+            "--output",
+            path.to_str().unwrap(),
+            "--quiet",
+        ]);
+        assert!(out.status.success(), "{}", stderr(&out));
+        path
+    };
+    let rows = csv(&run("run.csv"));
+    let (names, records) = npy(&run("run.npy"));
+    assert_eq!(names, rows[0]);
+    assert_eq!(records.len(), rows.len() - 1);
+    assert_eq!(records.len(), 501);
+    for (record, row) in records.iter().zip(&rows[1..]) {
+        let text: Vec<f64> = row.iter().map(|v| v.parse().unwrap()).collect();
+        assert_eq!(
+            record.iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+            text.iter().map(|v| v.to_bits()).collect::<Vec<_>>()
+        );
+    }
+}
+
+#[test]
+fn a_limit_stops_the_run_with_exit_code_6_and_keeps_the_rows_up_to_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("run.npy");
+    let ssp = ssp_path();
+    // The reduced controller at T_a = 0.7 s diverges within seconds.
+    let out = ssprun(&[
+        "run",
+        ssp.to_str().unwrap(),
+        "--set",
+        "controller.mode=reduced",
+        "--set",
+        "plant.T_a=0.7",
+        "--set",
+        "controller.T_a=0.7",
+        "--limit",
+        "plant.phi=1.0",
+        "--limit",
+        "plant.theta=1.0",
+        "--signals",
+        "plant.phi,plant.theta",
+        "--output",
+        path.to_str().unwrap(),
+        "--quiet",
+    ]);
+    assert_eq!(out.status.code(), Some(6), "{}", stderr(&out));
+    let message = stderr(&out);
+    assert!(message.contains("exceeds the limit 1 at t = "), "{message}");
+    let (_, rows) = npy(&path);
+    let last = rows.last().unwrap();
+    assert!(last[0] > 1.0 && last[0] < 50.0, "{last:?}");
+    assert!(last[1].abs() > 1.0 || last[2].abs() > 1.0, "{last:?}");
+    assert!(rows[..rows.len() - 1]
+        .iter()
+        .all(|r| r[1].abs() <= 1.0 && r[2].abs() <= 1.0));
+    assert!(message.contains(&format!("t = {} s", last[0])), "{message}");
+
+    for (limit, why) in [
+        ("plant.phi", "expected COMPONENT.VARIABLE=BOUND"),
+        ("plant.phi=-1", "the bound must be a number >= 0"),
+        ("plant.nope=1", "--limit"),
+    ] {
+        let out = ssprun(&["run", ssp.to_str().unwrap(), "--limit", limit, "--quiet"]);
+        assert_eq!(out.status.code(), Some(2), "{limit}: {}", stderr(&out));
+        assert!(stderr(&out).contains(why), "{limit}: {}", stderr(&out));
+    }
+}
