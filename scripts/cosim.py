@@ -80,8 +80,10 @@ def fmu_path(name: str) -> pathlib.Path:
 class Component:
     """One FMU instance with pre-built ctypes arrays for the signals read or written each step."""
 
-    def __init__(self, path: pathlib.Path, instance: str, params: dict[str, float | int], start: float,
+    def __init__(self, path: str | pathlib.Path, instance: str, params: dict[str, float | int], start: float,
                  stop: float, required: list[str] | None = None):
+        # A bare model name is one of ours, packaged in FMU_DIR.
+        path = pathlib.Path(path) if str(path).endswith(".fmu") else FMU_DIR / f"{path}.fmu"
         if not path.is_file():
             raise SystemExit(f"{path}: no such FMU")
         self.path, self.instance = path, instance
