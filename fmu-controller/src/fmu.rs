@@ -394,6 +394,7 @@ fn given_params(vars: &Vars, v: &Values) -> ControllerParams {
         command_limit: v.real(vars.u_max),
         initial_torque: v.real3(&vars.tau_0),
         delay_capacity: v.integer(vars.delay_capacity).max(1) as usize,
+        adaptation: None,
     }
 }
 

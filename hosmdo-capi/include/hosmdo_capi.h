@@ -37,7 +37,7 @@
 /**
  * Format version of the saved-state bytes (`hosmdo_save`): restore refuses any other.
  */
-#define HOSMDO_SAVED_STATE_FORMAT 1
+#define HOSMDO_SAVED_STATE_FORMAT 2
 
 /**
  * Library version, major.

@@ -139,7 +139,7 @@ pub const HOSMDO_DELAY_ENTRY_SIZE: usize = 32;
 /// Alignment (bytes) the delay buffer needs.
 pub const HOSMDO_DELAY_BUFFER_ALIGN: usize = 8;
 /// Format version of the saved-state bytes (`hosmdo_save`): restore refuses any other.
-pub const HOSMDO_SAVED_STATE_FORMAT: u32 = 1;
+pub const HOSMDO_SAVED_STATE_FORMAT: u32 = 2;
 /// Library version, major.
 pub const HOSMDO_VERSION_MAJOR: u32 = 0;
 /// Library version, minor.
@@ -393,6 +393,7 @@ impl HosmdoParams {
             command_limit: self.command_limit,
             initial_torque: self.initial_torque,
             delay_capacity: self.delay_capacity as usize,
+            adaptation: None,
         };
         match p.validate() {
             Ok(()) => Ok(p),

@@ -26,6 +26,7 @@
 //! [`crate::MAX_SOLVER_ITERATIONS`] evaluations, and the virtual sensor consumes at most
 //! `delay_capacity` (<= [`crate::range::DELAY_CAPACITY`]) commands.
 
+use crate::adaptation::{Adaptation, AdaptiveState};
 use crate::error::ControlError;
 use crate::laws::{
     proposed_law, reduced_law, AxisReference, ChannelState, DisturbanceEstimates, FeedbackGains,
@@ -137,6 +138,10 @@ pub struct ControllerParams {
     pub initial_torque: [f64; 3],
     /// `delay_capacity`: entries of the virtual sensor's delay buffer.
     pub delay_capacity: usize,
+    /// `gain_rule = adaptive`: the bounds adapted online ([`crate::adaptation`]); `None`: the
+    /// betas of `axes` throughout. With `Some`, each observer's betas in `axes` must be its
+    /// coefficients at its starting bound, as [`AxisParams::with_gain_rule`] gives them.
+    pub adaptation: Option<Adaptation>,
 }
 
 impl Default for ControllerParams {
@@ -152,6 +157,7 @@ impl Default for ControllerParams {
             command_limit: 0.0,
             initial_torque: [0.0; 3],
             delay_capacity: DEFAULT_DELAY_CAPACITY,
+            adaptation: None,
         }
     }
 }
@@ -317,6 +323,20 @@ impl ControllerParams {
                 check(HOSMDO3_NAMES[a][i], axis.hosmdo3.beta(i), range::BETA)?;
             }
         }
+        if let Some(adaptation) = &self.adaptation {
+            adaptation.validate()?;
+            for (axis, adaptive) in self.axes.iter().zip(&adaptation.axes) {
+                let starts = axis.hosmdo1 == adaptive.hosmdo1.gains(adaptive.hosmdo1.min)
+                    && axis.hosmdo2 == adaptive.hosmdo2.gains(adaptive.hosmdo2.min)
+                    && axis.hosmdo3 == adaptive.hosmdo3.gains(adaptive.hosmdo3.min);
+                if !starts {
+                    return Err(invalid(
+                        "gain_rule",
+                        "adaptive: the betas must be the coefficients at the starting bounds",
+                    ));
+                }
+            }
+        }
         Ok(())
     }
 
@@ -420,6 +440,8 @@ pub struct AxisState {
     pub torque: f64,
     /// u of the last sample (N m, saturated): held until the next sample.
     pub command: f64,
+    /// The adaptive rule's bounds and filtered switching values (all 0 without it).
+    pub adaptive: AdaptiveState,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -480,6 +502,7 @@ impl AttitudeController {
                 rate: 0.0,
                 torque: 0.0,
                 command: 0.0,
+                adaptive: AdaptiveState::default(),
             })
         };
         let axes = [
@@ -530,6 +553,30 @@ impl AttitudeController {
         &self.state.axes[axis.index()]
     }
 
+    /// The adaptive state of one channel, to build corrupt states in tests.
+    #[cfg(test)]
+    pub(crate) fn adaptive_mut_for_tests(&mut self, axis: usize) -> &mut AdaptiveState {
+        &mut self.state.axes[axis].adaptive
+    }
+
+    /// The parameters, to build corrupt states in tests.
+    #[cfg(test)]
+    pub(crate) fn params_mut_for_tests(&mut self) -> &mut ControllerParams {
+        &mut self.params
+    }
+
+    /// The betas the observers of one channel hold now (the feedback gains are the
+    /// parameters'): with the adaptive rule, those adapted up to the last committed sample.
+    pub fn observer_gains(&self, axis: Axis) -> AxisParams {
+        let s = &self.state.axes[axis.index()];
+        AxisParams {
+            hosmdo1: *s.hosmdo1.gains(),
+            hosmdo2: *s.hosmdo2.gains(),
+            hosmdo3: *s.hosmdo3.gains(),
+            ..self.params.axes[axis.index()]
+        }
+    }
+
     /// Whether a controller that may come from foreign bytes (a restored FMU state) is one this
     /// code could have produced with `params`, `delay_buffer` its delay line: the same valid
     /// parameters, observers built on them with finite states, finite outputs and sample time,
@@ -549,8 +596,32 @@ impl AttitudeController {
             return corrupt("the sample time or count is inconsistent");
         }
         for (a, axis) in s.axes.iter().enumerate() {
-            let p = &params.axes[a];
             let eps = [1.0, params.inertia[a], params.actuator_time_constant];
+            // The gains the observers must hold: the parameters', or with the adaptive rule
+            // (after the first sample) those of the bounds in the state.
+            let mut p = params.axes[a];
+            match (&params.adaptation, s.samples) {
+                (Some(ad), 1..) => {
+                    let (ad, st) = (&ad.axes[a], &axis.adaptive);
+                    let in_range = |l: f64, b: (f64, f64)| l >= b.0 && l <= b.1;
+                    let ok = in_range(st.bounds[0], (ad.hosmdo1.min, ad.hosmdo1.max))
+                        && in_range(st.bounds[1], (ad.hosmdo2.min, ad.hosmdo2.max))
+                        && in_range(st.bounds[2], (ad.hosmdo3.min, ad.hosmdo3.max))
+                        && st.switching.iter().all(|v| v.abs() <= 1.0);
+                    if !ok {
+                        return corrupt(CORRUPT_ADAPTIVE[a]);
+                    }
+                    p.hosmdo1 = ad.hosmdo1.gains(st.bounds[0]);
+                    p.hosmdo2 = ad.hosmdo2.gains(st.bounds[1]);
+                    p.hosmdo3 = ad.hosmdo3.gains(st.bounds[2]);
+                }
+                // No adaptation, or no sample yet: nothing adapted.
+                _ => {
+                    if axis.adaptive != AdaptiveState::default() {
+                        return corrupt(CORRUPT_ADAPTIVE[a]);
+                    }
+                }
+            }
             let ok = observer_ok(&axis.hosmdo1, eps[0], &p.hosmdo1)
                 && observer_ok(&axis.hosmdo2, eps[1], &p.hosmdo2)
                 && observer_ok(&axis.hosmdo3, eps[2], &p.hosmdo3);
@@ -631,33 +702,74 @@ impl AttitudeController {
             let x1 = sample.attitude[a];
             let x2 = sample.body_rates[a];
             let x3 = torque[a];
-            let (hosmdo1, hosmdo2, hosmdo3) = if first {
+            let (mut hosmdo1, mut hosmdo2, mut hosmdo3, switching) = if first {
                 (
                     HosmdoObserver::new(1.0, axis_params.hosmdo1, x1)?,
                     HosmdoObserver::new(j, axis_params.hosmdo2, x2)?,
                     HosmdoObserver::new(t_a, axis_params.hosmdo3, x3)?,
+                    [0.0; 3],
                 )
             } else {
                 // Known inputs integrated by the trapezoid over the last interval; the
                 // command is zero-order held, so its integral is exact.
-                let hosmdo1 = previous
-                    .hosmdo1
-                    .absorb(scheme, x1, 0.5 * (previous.rate + x2), h)
-                    .map_err(|e| rename_overflow(e, F1_NAMES[a]))?;
-                let hosmdo2 = previous
-                    .hosmdo2
-                    .absorb(scheme, x2, 0.5 * (previous.torque + x3), h)
-                    .map_err(|e| rename_overflow(e, F2_NAMES[a]))?;
-                let hosmdo3 = if proposed {
+                let (hosmdo1, v1) =
+                    absorb_switching(&previous.hosmdo1, scheme, x1, 0.5 * (previous.rate + x2), h)
+                        .map_err(|e| rename_overflow(e, F1_NAMES[a]))?;
+                let (hosmdo2, v2) = absorb_switching(
+                    &previous.hosmdo2,
+                    scheme,
+                    x2,
+                    0.5 * (previous.torque + x3),
+                    h,
+                )
+                .map_err(|e| rename_overflow(e, F2_NAMES[a]))?;
+                let (hosmdo3, v3) = if proposed {
                     let mean = previous.command - 0.5 * (previous.torque + x3);
-                    previous
-                        .hosmdo3
-                        .absorb(scheme, x3, mean, h)
+                    absorb_switching(&previous.hosmdo3, scheme, x3, mean, h)
                         .map_err(|e| rename_overflow(e, F3_NAMES[a]))?
                 } else {
-                    previous.hosmdo3
+                    (previous.hosmdo3, 0.0)
                 };
-                (hosmdo1, hosmdo2, hosmdo3)
+                (hosmdo1, hosmdo2, hosmdo3, [v1, v2, v3])
+            };
+            let adaptive = match (&params.adaptation, first) {
+                (None, _) => AdaptiveState::default(),
+                (Some(ad), true) => {
+                    let ad = &ad.axes[a];
+                    AdaptiveState {
+                        bounds: [ad.hosmdo1.min, ad.hosmdo2.min, ad.hosmdo3.min],
+                        switching: [0.0; 3],
+                    }
+                }
+                (Some(ad), false) => {
+                    // The bounds for the next sample, from the switching of this one.
+                    let (law, ad, old) = (&ad.law, &ad.axes[a], &previous.adaptive);
+                    let step = |i: usize, (min, max)| {
+                        law.step(old.bounds[i], old.switching[i], switching[i], h, (min, max))
+                    };
+                    let (l1, s1) = step(0, (ad.hosmdo1.min, ad.hosmdo1.max))?;
+                    let (l2, s2) = step(1, (ad.hosmdo2.min, ad.hosmdo2.max))?;
+                    // HOSMDO3 is not run by the reduced law: its bound stays.
+                    let (l3, s3) = if proposed {
+                        step(2, (ad.hosmdo3.min, ad.hosmdo3.max))?
+                    } else {
+                        (old.bounds[2], old.switching[2])
+                    };
+                    // The betas change only when L does.
+                    if l1.to_bits() != old.bounds[0].to_bits() {
+                        hosmdo1 = hosmdo1.with_gains(ad.hosmdo1.gains(l1))?;
+                    }
+                    if l2.to_bits() != old.bounds[1].to_bits() {
+                        hosmdo2 = hosmdo2.with_gains(ad.hosmdo2.gains(l2))?;
+                    }
+                    if l3.to_bits() != old.bounds[2].to_bits() {
+                        hosmdo3 = hosmdo3.with_gains(ad.hosmdo3.gains(l3))?;
+                    }
+                    AdaptiveState {
+                        bounds: [l1, l2, l3],
+                        switching: [s1, s2, s3],
+                    }
+                }
             };
             let [f1, f1_d1, f1_d2] = hosmdo1.estimates();
             let [f2, f2_d1] = hosmdo2.estimates();
@@ -711,6 +823,7 @@ impl AttitudeController {
                 rate: x2,
                 torque: x3,
                 command: u,
+                adaptive,
             };
             next.outputs.u[a] = u;
             next.outputs.torque[a] = x3;
@@ -827,6 +940,11 @@ const CORRUPT_OBSERVER: [&str; 3] = [
     "a pitch observer is not built on the parameters or its state is not finite",
     "a yaw observer is not built on the parameters or its state is not finite",
 ];
+const CORRUPT_ADAPTIVE: [&str; 3] = [
+    "the roll channel's adaptive bounds are outside their range or not finite",
+    "the pitch channel's adaptive bounds are outside their range or not finite",
+    "the yaw channel's adaptive bounds are outside their range or not finite",
+];
 const CORRUPT_CHANNEL: [&str; 3] = [
     "the roll channel's held sample or outputs are not finite",
     "the pitch channel's held sample or outputs are not finite",
@@ -847,6 +965,28 @@ fn observer_ok<const N: usize>(
         && o.lag_step() >= 0.0
         && o.epsilon().to_bits() == epsilon.to_bits()
         && o.gains() == gains
+}
+
+/// An absorption and the switching value it selected (the adaptive rule's input): for
+/// `implicit` the set-valued sign's value in [-1, 1]; for the explicit schemes the sign of the
+/// new sigma, which their step integrates with.
+fn absorb_switching<const N: usize>(
+    observer: &HosmdoObserver<N>,
+    scheme: Discretization,
+    measurement: f64,
+    known_input_mean: f64,
+    h: f64,
+) -> Result<(HosmdoObserver<N>, f64), ControlError> {
+    match scheme {
+        Discretization::Implicit => {
+            let step = observer.absorb_implicit(measurement, known_input_mean, h)?;
+            Ok((step.observer, step.switching))
+        }
+        Discretization::Euler | Discretization::Taylor => {
+            let next = observer.absorb(scheme, measurement, known_input_mean, h)?;
+            Ok((next, crate::observer::signum0(next.sigma())))
+        }
+    }
 }
 
 fn saturate(u: f64, limit: f64) -> f64 {

@@ -20,6 +20,9 @@ pub enum GainRule {
     /// The given betas as the coefficients, scaled by each observer's bound: bound 1 keeps
     /// them, so the default is Table 1.
     Scaled,
+    /// As `Scaled` at the start; then each bound moves online between its L and its L_max
+    /// ([`crate::adaptation`]). The betas this rule returns are those at the starting bounds.
+    Adaptive,
 }
 
 /// Levant's coefficients lambda_0 .. lambda_3 for an order-3 observer (HOSMDO1).
@@ -99,7 +102,7 @@ impl AxisParams {
         let (h1, h2, h3) = match rule {
             GainRule::Table => return Ok(*self),
             GainRule::Levant => (LEVANT_ORDER_3, LEVANT_ORDER_2, LEVANT_ORDER_2),
-            GainRule::Scaled => (self.hosmdo1, self.hosmdo2, self.hosmdo3),
+            GainRule::Scaled | GainRule::Adaptive => (self.hosmdo1, self.hosmdo2, self.hosmdo3),
         };
         let ruled = AxisParams {
             feedback: self.feedback,

@@ -16,6 +16,7 @@
 #[cfg(test)]
 extern crate std;
 
+pub mod adaptation;
 pub mod controller;
 pub mod error;
 pub mod gain_rule;
@@ -27,6 +28,7 @@ pub mod virtual_sensor;
 #[cfg(test)]
 mod tests;
 
+pub use adaptation::{Adaptation, AdaptationLaw, AdaptiveAxis, AdaptiveBound, AdaptiveState};
 pub use controller::{
     AttitudeController, Axis, AxisOutputs, AxisParams, AxisState, ControlMode, ControllerOutputs,
     ControllerParams, Evaluation, Sample, TorqueSource,

@@ -159,6 +159,18 @@ impl<const N: usize> HosmdoObserver<N> {
         self.sigma = sigma;
     }
 
+    /// This observer with other gains, its states kept (the adaptive rule's move); gains
+    /// outside [`crate::range::BETA`] are refused.
+    pub fn with_gains(&self, gains: HosmdoGains<N>) -> Result<Self, ControlError> {
+        if gains.first_invalid().is_some() {
+            return Err(ControlError::InvalidParameter {
+                name: "beta",
+                requirement: "within 1e-6 to 1e6 (range::BETA)",
+            });
+        }
+        Ok(Self { gains, ..*self })
+    }
+
     /// eps of the observed system.
     pub fn epsilon(&self) -> f64 {
         self.epsilon

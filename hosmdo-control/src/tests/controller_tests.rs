@@ -681,3 +681,192 @@ fn state_round_trips_bit_exactly() {
     let b = restored.evaluate(&plant.sample(t), t, &buffer).unwrap();
     assert_eq!(output_bits(a.outputs()), output_bits(b.outputs()));
 }
+
+/// The adaptive rule of `presets/controller/adaptive.ssv`: HOSMDO1 on Levant's coefficients at
+/// L1 = 2, HOSMDO2 on Table 1's shape adapted from 0.1 to 400, HOSMDO3 on Table 1's shape at
+/// 0.1; k = (3.9, 12, 10).
+fn adaptive_params() -> ControllerParams {
+    use crate::adaptation::{Adaptation, AdaptationLaw};
+    use crate::gain_rule::{DerivativeBounds, GainRule, LEVANT_ORDER_3};
+    let given = crate::controller::AxisParams {
+        feedback: crate::laws::FeedbackGains {
+            k1: 3.9,
+            k2: 12.0,
+            k3: 10.0,
+        },
+        hosmdo1: LEVANT_ORDER_3,
+        ..crate::controller::AxisParams::PAPER
+    };
+    let bounds = DerivativeBounds {
+        hosmdo1: 2.0,
+        hosmdo2: 0.1,
+        hosmdo3: 0.1,
+    };
+    let maxima = DerivativeBounds {
+        hosmdo2: 400.0,
+        ..bounds
+    };
+    let adaptation = Adaptation::new(
+        AdaptationLaw::default(),
+        &[given; 3],
+        &[bounds; 3],
+        &[maxima; 3],
+    );
+    let axis = given
+        .with_gain_rule(GainRule::Adaptive, &bounds, 0)
+        .unwrap();
+    ControllerParams {
+        axes: [axis; 3],
+        adaptation: Some(adaptation),
+        ..Default::default()
+    }
+}
+
+/// 30 s of the decoupled plant under the adaptive rule; from 15 s a 2 Hz torque of amplitude
+/// `gust` N m joins d_tau on every axis. Returns the RMS of e1 (deg) over 10-15 s and 25-30 s,
+/// the pitch HOSMDO2 bound at 15 s and at 30 s, and a fingerprint of every command.
+fn adaptive_run(gust: f64) -> ([f64; 3], [f64; 3], f64, f64, u64) {
+    let params = adaptive_params();
+    let h = 1e-3;
+    let mut controller = AttitudeController::new(params).unwrap();
+    let mut plant = TestPlant::new(&params, h);
+    let (mut calm, mut gusty) = ([0.0f64; 3], [0.0f64; 3]);
+    let (mut l_calm, mut fingerprint) = (0.0, 0u64);
+    let ad = params.adaptation.unwrap();
+    for k in 0..=30_000usize {
+        let t = k as f64 * h;
+        let w = 4.0 * core::f64::consts::PI;
+        let extra = if t >= 15.0 { gust * (w * t).sin() } else { 0.0 };
+        plant.d_tau = [0.05 + extra, -0.05 + extra, 0.05 + extra];
+        let out = controller.update(&plant.sample(t), t, h, &mut []).unwrap();
+        for a in 0..3 {
+            let state = controller.axis_state(Axis::ALL[a]).adaptive;
+            assert_eq!(state.bounds[0], ad.axes[a].hosmdo1.min, "HOSMDO1 is fixed");
+            assert!(
+                state.bounds[1] >= 0.1 && state.bounds[1] <= 400.0,
+                "{state:?}"
+            );
+            assert_eq!(state.bounds[2], 0.1, "HOSMDO3 is fixed");
+            assert!(state.switching.iter().all(|v| v.abs() <= 1.0), "{state:?}");
+            let e = out.axes[a].e1 * out.axes[a].e1;
+            if (10.0..15.0).contains(&t) {
+                calm[a] += e;
+            } else if t >= 25.0 {
+                gusty[a] += e;
+            }
+            fingerprint = fingerprint.rotate_left(7) ^ out.u[a].to_bits();
+        }
+        if k == 15_000 {
+            l_calm = controller.axis_state(Axis::Pitch).adaptive.bounds[1];
+        }
+        plant.step(out.u, t, h);
+    }
+    assert_eq!(controller.check_state(&params, &[]), Ok(()));
+    let rms = |s: [f64; 3]| s.map(|s| (s / 5000.0).sqrt() / DEG);
+    let l_gusty = controller.axis_state(Axis::Pitch).adaptive.bounds[1];
+    (rms(calm), rms(gusty), l_calm, l_gusty, fingerprint)
+}
+
+#[test]
+fn adaptive_bounds_rise_with_a_time_varying_torque_and_stay_low_without() {
+    let (calm, gusty, l_calm, l_gusty, fingerprint) = adaptive_run(0.04);
+    println!("adaptive: RMS 10-15 s {calm:?} (L2 {l_calm}), 25-30 s {gusty:?} (L2 {l_gusty})");
+    // With a constant d_tau the bound sinks to its floor; a 2 Hz torque of 0.04 N m has
+    // |f2''| = 0.04 (4 pi)^2 = 6.3 N m/s^2 and lifts it well above.
+    assert!(l_calm < 0.2, "{l_calm}");
+    assert!(l_gusty > 10.0, "{l_gusty}");
+    // 7e-6 / 1.6e-5 / 1.7e-5 deg measured.
+    assert!(calm.iter().all(|e| *e < 5e-5), "{calm:?}");
+    // The same run with the bound frozen at its floor (the scaled rule at L2 = 0.1) follows
+    // the torque 4.2-4.3 times worse (0.135 / 0.161 / 0.120 deg against 0.032 / 0.038 /
+    // 0.028).
+    let mut frozen = adaptive_params();
+    frozen.adaptation.as_mut().unwrap().law.rate = 0.0;
+    let fixed = closed_loop_with_gust(frozen, 0.04);
+    for a in 0..3 {
+        assert!(fixed[a] / gusty[a] > 3.5, "axis {a}: {fixed:?} / {gusty:?}");
+    }
+    // Deterministic to the bit.
+    assert_eq!(adaptive_run(0.04).4, fingerprint);
+}
+
+/// RMS (deg) over 25-30 s of [`adaptive_run`]'s scenario for any parameters.
+fn closed_loop_with_gust(params: ControllerParams, gust: f64) -> [f64; 3] {
+    let h = 1e-3;
+    let mut controller = AttitudeController::new(params).unwrap();
+    let mut plant = TestPlant::new(&params, h);
+    let mut sum = [0.0f64; 3];
+    for k in 0..=30_000usize {
+        let t = k as f64 * h;
+        let w = 4.0 * core::f64::consts::PI;
+        let extra = if t >= 15.0 { gust * (w * t).sin() } else { 0.0 };
+        plant.d_tau = [0.05 + extra, -0.05 + extra, 0.05 + extra];
+        let out = controller.update(&plant.sample(t), t, h, &mut []).unwrap();
+        if t >= 25.0 {
+            for a in 0..3 {
+                sum[a] += out.axes[a].e1 * out.axes[a].e1;
+            }
+        }
+        plant.step(out.u, t, h);
+    }
+    sum.map(|s| (s / 5000.0).sqrt() / DEG)
+}
+
+#[test]
+fn adaptive_rule_refuses_what_it_cannot_run_and_names_corrupt_state() {
+    let good = adaptive_params();
+    assert_eq!(good.validate(), Ok(()));
+    // Betas that are not the coefficients at the starting bound.
+    let mut p = good;
+    p.axes[1].hosmdo2.betas[1] *= 2.0;
+    assert_eq!(p.validate().unwrap_err().name(), Some("gain_rule"));
+    let mut p = good;
+    p.adaptation.as_mut().unwrap().law.rate = f64::NAN;
+    assert_eq!(p.validate().unwrap_err().name(), Some("adaptive.rate"));
+
+    let h = 1e-3;
+    let mut controller = AttitudeController::new(good).unwrap();
+    let plant = TestPlant::new(&good, h);
+    for k in 0..50 {
+        let t = k as f64 * h;
+        controller.update(&plant.sample(t), t, h, &mut []).unwrap();
+    }
+    // A non-finite input is refused and changes nothing, the adaptive state included.
+    let before = controller;
+    let mut bad = plant.sample(0.05);
+    bad.body_rates[1] = f64::NAN;
+    assert!(controller.update(&bad, 0.05, h, &mut []).is_err());
+    assert_eq!(controller, before);
+    // States no run produces: a bound above its ceiling, a non-finite filter, betas that are
+    // not the bound's.
+    type Corrupt = fn(&mut AttitudeController);
+    let cases: [(Corrupt, &str); 4] = [
+        (
+            |c| c.adaptive_mut_for_tests(1).bounds[1] = 1e3,
+            "pitch channel's adaptive",
+        ),
+        (
+            |c| c.adaptive_mut_for_tests(2).switching[0] = f64::NAN,
+            "yaw channel's adaptive",
+        ),
+        (
+            |c| c.adaptive_mut_for_tests(0).bounds[1] *= 1.5,
+            "roll observer",
+        ),
+        (
+            |c| {
+                c.params_mut_for_tests().adaptation = None;
+            },
+            "other parameters",
+        ),
+    ];
+    for (corrupt, what) in cases {
+        let mut c = controller;
+        corrupt(&mut c);
+        let ControlError::CorruptState { what: got } = c.check_state(&good, &[]).unwrap_err()
+        else {
+            panic!("{what}")
+        };
+        assert!(got.contains(what), "{what}: {got}");
+    }
+}
