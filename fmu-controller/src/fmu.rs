@@ -19,9 +19,9 @@ use fmi2_export::{
 };
 use hosmdo_control::ControlError;
 use hosmdo_control::{
-    gain_rule, range, AttitudeController, AxisParams, AxisReference, CommandSample, ControlMode,
-    ControllerParams, DerivativeBounds, Discretization, Evaluation, FeedbackGains, GainRule,
-    HosmdoGains, Sample, TorqueSource,
+    adaptation, gain_rule, range, Adaptation, AdaptationLaw, AttitudeController, Axis, AxisParams,
+    AxisReference, CommandSample, ControlMode, ControllerParams, DerivativeBounds, Discretization,
+    Evaluation, FeedbackGains, GainRule, HosmdoGains, Sample, TorqueSource,
 };
 use serde::{Deserialize, Serialize};
 
@@ -82,6 +82,11 @@ pub static GAIN_RULE: EnumType = EnumType {
             "scaled",
             "the given betas as the coefficients, scaled by each observer's bound L the same way",
         ),
+        (
+            "adaptive",
+            "as scaled at the start; then each bound moves online between L and L_max so that \
+             the observer's filtered switching value settles at adaptive.target",
+        ),
     ],
 };
 
@@ -129,6 +134,10 @@ pub struct Vars {
     bounds: [[Vr; 3]; 3],
     /// `[axis]`: the betas the observers use, HOSMDO1 beta0-3, HOSMDO2 beta0-2, HOSMDO3 beta0-2
     betas_used: [[Vr; 10]; 3],
+    /// `[axis]`: `hosmdo1.L_max`, `hosmdo2.L_max`, `hosmdo3.L_max` (gain_rule adaptive)
+    bound_maxima: [[Vr; 3]; 3],
+    /// `adaptive.time_constant`, `adaptive.target`, `adaptive.rate`
+    adaptive_law: [Vr; 3],
 }
 
 /// Everything that evolves. Serialized as the controller and the virtual sensor's pending
@@ -332,23 +341,44 @@ fn gain_rule_of(vars: &Vars, v: &Values) -> (GainRule, [DerivativeBounds; 3]) {
     let rule = match v.integer(vars.gain_rule) {
         2 => GainRule::Levant,
         3 => GainRule::Scaled,
+        4 => GainRule::Adaptive,
         _ => GainRule::Table,
     };
-    let bounds = vars.bounds.map(|b| {
-        let [hosmdo1, hosmdo2, hosmdo3] = v.real3(&b);
-        DerivativeBounds {
-            hosmdo1,
-            hosmdo2,
-            hosmdo3,
-        }
-    });
-    (rule, bounds)
+    (rule, vars.bounds.map(|b| derivative_bounds(v.real3(&b))))
+}
+
+fn derivative_bounds([hosmdo1, hosmdo2, hosmdo3]: [f64; 3]) -> DerivativeBounds {
+    DerivativeBounds {
+        hosmdo1,
+        hosmdo2,
+        hosmdo3,
+    }
+}
+
+/// `gain_rule = adaptive`'s law and ranges as the variables hold them, on the given betas.
+fn adaptation_of(
+    vars: &Vars,
+    v: &Values,
+    given: &ControllerParams,
+    bounds: &[DerivativeBounds; 3],
+) -> Adaptation {
+    let [time_constant, target, rate] = v.real3(&vars.adaptive_law);
+    let law = AdaptationLaw {
+        time_constant,
+        target,
+        rate,
+    };
+    let maxima = vars.bound_maxima.map(|b| derivative_bounds(v.real3(&b)));
+    Adaptation::new(law, &given.axes, bounds, &maxima)
 }
 
 /// The controller's parameters as the variables hold them, the gain rule applied.
 fn controller_params(vars: &Vars, v: &Values) -> Result<ControllerParams, ControlError> {
     let mut params = given_params(vars, v);
     let (rule, bounds) = gain_rule_of(vars, v);
+    if rule == GainRule::Adaptive {
+        params.adaptation = Some(adaptation_of(vars, v, &params, &bounds));
+    }
     for (a, axis) in params.axes.iter_mut().enumerate() {
         *axis = axis.with_gain_rule(rule, &bounds[a], a)?;
     }
@@ -647,12 +677,56 @@ impl Fmi2Model for ControllerFmu {
                     "",
                     Dependencies::None,
                     &format!(
-                        "{}: HOSMDO{observer} gain beta{i} in use, after gain_rule",
+                        "{}: HOSMDO{observer} gain beta{i} in use, after gain_rule \
+                         (adaptive: as adapted up to the last step)",
                         AXES[a]
                     ),
                 )
             })
         });
+        let bound_maxima = std::array::from_fn(|a| {
+            std::array::from_fn(|i| {
+                t.real_parameter(
+                    &format!("{}.hosmdo{}.L_max", AXES[a], i + 1),
+                    "",
+                    1.0,
+                    self::bounds(gain_rule::BOUND),
+                    &format!(
+                        "{}: HOSMDO{} ceiling of the bound L (gain_rule adaptive, which starts \
+                         at L and adapts between L and L_max; at or below L: L fixed)",
+                        AXES[a],
+                        i + 1
+                    ),
+                )
+            })
+        });
+        let law = AdaptationLaw::default();
+        let adaptive_law = [
+            t.real_parameter(
+                "adaptive.time_constant",
+                "s",
+                law.time_constant,
+                self::bounds(adaptation::TIME_CONSTANT),
+                "gain_rule adaptive: time constant of the filter on each observer's switching \
+                 value",
+            ),
+            t.real_parameter(
+                "adaptive.target",
+                "",
+                law.target,
+                self::bounds(adaptation::TARGET),
+                "gain_rule adaptive: the filtered switching value's magnitude each bound \
+                 settles at (share of the top gain in use)",
+            ),
+            t.real_parameter(
+                "adaptive.rate",
+                "1/s",
+                law.rate,
+                self::bounds(adaptation::RATE),
+                "gain_rule adaptive: log-rate of each bound per unit of deficit (0 freezes \
+                 the bounds)",
+            ),
+        ];
         Vars {
             attitude,
             rates,
@@ -676,6 +750,8 @@ impl Fmi2Model for ControllerFmu {
             gain_rule,
             bounds,
             betas_used,
+            bound_maxima,
+            adaptive_law,
         }
     }
 
@@ -705,8 +781,8 @@ impl Fmi2Model for ControllerFmu {
         v: &mut Values,
         point: Point,
     ) -> Result<(), String> {
-        for (vrs, axis) in vars.betas_used.iter().zip(&self.controller.params().axes) {
-            for (vr, beta) in vrs.iter().zip(betas(axis)) {
+        for (vrs, axis) in vars.betas_used.iter().zip(Axis::ALL) {
+            for (vr, beta) in vrs.iter().zip(betas(&self.controller.observer_gains(axis))) {
                 v.set_real(*vr, beta);
             }
         }
