@@ -113,6 +113,66 @@ typedef int32_t hosmdo_torque_source_t;
 typedef int32_t hosmdo_discretization_t;
 
 /**
+ * The bounds L that size one axis's observers from their disturbance: HOSMDO1 on |f1'''|
+ * (rad/s^4), HOSMDO2 on |f2''| and HOSMDO3 on |f3''| (N m/s^2); each 1e-6 to 9e5.
+ */
+typedef struct {
+    /**
+     * HOSMDO1's bound.
+     */
+    double hosmdo1;
+    /**
+     * HOSMDO2's bound.
+     */
+    double hosmdo2;
+    /**
+     * HOSMDO3's bound.
+     */
+    double hosmdo3;
+} HosmdoDerivativeBounds;
+
+/**
+ * The adaptive gain rule: each observer's bound L moves online between its floor and its
+ * ceiling, driven by the observer's filtered switching value (docs/equations.md, "Adapting the
+ * bounds online"). With `enabled` = 1 the betas in `axes` are each observer's coefficients
+ * lambda, as `HOSMDO_GAIN_RULE_SCALED` takes them, and the observers start at `bounds`.
+ */
+typedef struct {
+    /**
+     * Time constant of the filter on the switching value (s), 1e-4 to 1e3 (FMU
+     * `adaptive.time_constant`).
+     */
+    double time_constant;
+    /**
+     * The filtered switching value's magnitude each bound settles at, 0.01 to 0.99 (FMU
+     * `adaptive.target`).
+     */
+    double target;
+    /**
+     * Log-rate of each bound per unit of deficit (1/s), 0 to 1e3; 0 freezes them (FMU
+     * `adaptive.rate`).
+     */
+    double rate;
+    /**
+     * Per axis: each observer's floor and starting bound (FMU `<axis>.hosmdoN.L`).
+     */
+    HosmdoDerivativeBounds bounds[3];
+    /**
+     * Per axis: each observer's ceiling; at or below the floor the bound stays at the floor
+     * (FMU `<axis>.hosmdoN.L_max`).
+     */
+    HosmdoDerivativeBounds maxima[3];
+    /**
+     * 0: off, the betas of `axes` throughout (the default); 1: on.
+     */
+    uint32_t enabled;
+    /**
+     * 0. Keeps the struct free of padding, so that two parameter sets compare with memcmp.
+     */
+    uint32_t reserved;
+} hosmdo_adaptive_t;
+
+/**
  * Everything the controller is designed on. Fill it with `hosmdo_params_default` (the
  * paper's Section 5, the controller FMU's defaults), then change what differs.
  */
@@ -163,31 +223,16 @@ typedef struct {
      * Observer discretization: `HOSMDO_DISCRETIZATION_*`.
      */
     hosmdo_discretization_t discretization;
+    /**
+     * The adaptive gain rule (the controller FMU's `gain_rule = adaptive`); off by default.
+     */
+    hosmdo_adaptive_t adaptive;
 } hosmdo_params_t;
 
 /**
  * How `hosmdo_apply_gain_rule` chooses an axis's betas: one of the `HOSMDO_GAIN_RULE_*` values.
  */
 typedef int32_t HosmdoGainRule;
-
-/**
- * The bounds L that size one axis's observers from their disturbance: HOSMDO1 on |f1'''|
- * (rad/s^4), HOSMDO2 on |f2''| and HOSMDO3 on |f3''| (N m/s^2); each 1e-6 to 9e5.
- */
-typedef struct {
-    /**
-     * HOSMDO1's bound.
-     */
-    double hosmdo1;
-    /**
-     * HOSMDO2's bound.
-     */
-    double hosmdo2;
-    /**
-     * HOSMDO3's bound.
-     */
-    double hosmdo3;
-} HosmdoDerivativeBounds;
 
 /**
  * The desired angle of one channel and its first three time derivatives.

@@ -4,7 +4,7 @@
 use core::ffi::CStr;
 
 /// Core parameter name -> path of the field in `hosmdo_params_t`.
-const FIELDS: [(&str, &CStr); 49] = [
+const FIELDS: [(&str, &CStr); 70] = [
     ("J_x", c"inertia[0]"),
     ("J_y", c"inertia[1]"),
     ("J_z", c"inertia[2]"),
@@ -54,6 +54,27 @@ const FIELDS: [(&str, &CStr); 49] = [
     ("yaw.hosmdo3.beta0", c"axes[2].hosmdo3_beta[0]"),
     ("yaw.hosmdo3.beta1", c"axes[2].hosmdo3_beta[1]"),
     ("yaw.hosmdo3.beta2", c"axes[2].hosmdo3_beta[2]"),
+    ("adaptive.time_constant", c"adaptive.time_constant"),
+    ("adaptive.target", c"adaptive.target"),
+    ("adaptive.rate", c"adaptive.rate"),
+    ("roll.hosmdo1.L", c"adaptive.bounds[0].hosmdo1"),
+    ("roll.hosmdo1.L_max", c"adaptive.maxima[0].hosmdo1"),
+    ("roll.hosmdo2.L", c"adaptive.bounds[0].hosmdo2"),
+    ("roll.hosmdo2.L_max", c"adaptive.maxima[0].hosmdo2"),
+    ("roll.hosmdo3.L", c"adaptive.bounds[0].hosmdo3"),
+    ("roll.hosmdo3.L_max", c"adaptive.maxima[0].hosmdo3"),
+    ("pitch.hosmdo1.L", c"adaptive.bounds[1].hosmdo1"),
+    ("pitch.hosmdo1.L_max", c"adaptive.maxima[1].hosmdo1"),
+    ("pitch.hosmdo2.L", c"adaptive.bounds[1].hosmdo2"),
+    ("pitch.hosmdo2.L_max", c"adaptive.maxima[1].hosmdo2"),
+    ("pitch.hosmdo3.L", c"adaptive.bounds[1].hosmdo3"),
+    ("pitch.hosmdo3.L_max", c"adaptive.maxima[1].hosmdo3"),
+    ("yaw.hosmdo1.L", c"adaptive.bounds[2].hosmdo1"),
+    ("yaw.hosmdo1.L_max", c"adaptive.maxima[2].hosmdo1"),
+    ("yaw.hosmdo2.L", c"adaptive.bounds[2].hosmdo2"),
+    ("yaw.hosmdo2.L_max", c"adaptive.maxima[2].hosmdo2"),
+    ("yaw.hosmdo3.L", c"adaptive.bounds[2].hosmdo3"),
+    ("yaw.hosmdo3.L_max", c"adaptive.maxima[2].hosmdo3"),
 ];
 
 /// The C path of the field a core parameter name refers to (`"params"` if unknown, which a

@@ -39,9 +39,9 @@ use core::ptr;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use hosmdo_control::{
-    AxisParams, AxisReference, CommandSample, ControlError, ControlMode, ControllerOutputs,
-    ControllerParams, DerivativeBounds, Discretization, FeedbackGains, GainRule, HosmdoGains,
-    Sample, TorqueSource,
+    Adaptation, AdaptationLaw, AdaptiveAxis, AxisParams, AxisReference, CommandSample,
+    ControlError, ControlMode, ControllerOutputs, ControllerParams, DerivativeBounds,
+    Discretization, FeedbackGains, GainRule, HosmdoGains, Sample, TorqueSource,
 };
 
 use state::Block;
@@ -148,6 +148,9 @@ pub const HOSMDO_VERSION_MINOR: u32 = 1;
 pub const HOSMDO_VERSION_PATCH: u32 = 0;
 
 const _: () = assert!(size_of::<Block>() <= HOSMDO_STATE_SIZE);
+// No padding anywhere in the parameters: C callers compare them with memcmp.
+const _: () = assert!(size_of::<HosmdoAdaptive>() == 21 * 8 + 2 * 4);
+const _: () = assert!(size_of::<HosmdoParams>() == 49 * 8 + 4 * 4 + size_of::<HosmdoAdaptive>());
 const _: () = assert!(align_of::<Block>() <= HOSMDO_STATE_ALIGN);
 const _: () = assert!(size_of::<CommandSample>() == HOSMDO_DELAY_ENTRY_SIZE);
 const _: () = assert!(align_of::<CommandSample>() <= HOSMDO_DELAY_BUFFER_ALIGN);
@@ -215,6 +218,35 @@ pub struct HosmdoParams {
     pub torque_source: HosmdoTorqueSource,
     /// Observer discretization: `HOSMDO_DISCRETIZATION_*`.
     pub discretization: HosmdoDiscretization,
+    /// The adaptive gain rule (the controller FMU's `gain_rule = adaptive`); off by default.
+    pub adaptive: HosmdoAdaptive,
+}
+
+/// The adaptive gain rule: each observer's bound L moves online between its floor and its
+/// ceiling, driven by the observer's filtered switching value (docs/equations.md, "Adapting the
+/// bounds online"). With `enabled` = 1 the betas in `axes` are each observer's coefficients
+/// lambda, as `HOSMDO_GAIN_RULE_SCALED` takes them, and the observers start at `bounds`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HosmdoAdaptive {
+    /// Time constant of the filter on the switching value (s), 1e-4 to 1e3 (FMU
+    /// `adaptive.time_constant`).
+    pub time_constant: f64,
+    /// The filtered switching value's magnitude each bound settles at, 0.01 to 0.99 (FMU
+    /// `adaptive.target`).
+    pub target: f64,
+    /// Log-rate of each bound per unit of deficit (1/s), 0 to 1e3; 0 freezes them (FMU
+    /// `adaptive.rate`).
+    pub rate: f64,
+    /// Per axis: each observer's floor and starting bound (FMU `<axis>.hosmdoN.L`).
+    pub bounds: [HosmdoDerivativeBounds; 3],
+    /// Per axis: each observer's ceiling; at or below the floor the bound stays at the floor
+    /// (FMU `<axis>.hosmdoN.L_max`).
+    pub maxima: [HosmdoDerivativeBounds; 3],
+    /// 0: off, the betas of `axes` throughout (the default); 1: on.
+    pub enabled: u32,
+    /// 0. Keeps the struct free of padding, so that two parameter sets compare with memcmp.
+    pub reserved: u32,
 }
 
 /// The desired angle of one channel and its first three time derivatives.
@@ -329,6 +361,28 @@ impl HosmdoAxisParams {
 /// Largest |t| (s) of the controller's clock.
 pub(crate) const MAX_SECONDS: f64 = 1.0e9;
 
+impl HosmdoAdaptive {
+    /// Off, with the FMU's defaults for the law and bounds of 1 (what `hosmdo_params_default`
+    /// writes).
+    pub fn off() -> Self {
+        let law = AdaptationLaw::default();
+        let ones = HosmdoDerivativeBounds {
+            hosmdo1: 1.0,
+            hosmdo2: 1.0,
+            hosmdo3: 1.0,
+        };
+        HosmdoAdaptive {
+            enabled: 0,
+            reserved: 0,
+            time_constant: law.time_constant,
+            target: law.target,
+            rate: law.rate,
+            bounds: [ones; 3],
+            maxima: [ones; 3],
+        }
+    }
+}
+
 impl HosmdoParams {
     /// The paper's Section 5, as the controller FMU's defaults.
     pub fn paper() -> Self {
@@ -336,8 +390,43 @@ impl HosmdoParams {
     }
 
     fn from_core(p: &ControllerParams, start_time: f64) -> Self {
+        let mut axes = p.axes.each_ref().map(HosmdoAxisParams::from_core);
+        let adaptive = match &p.adaptation {
+            None => HosmdoAdaptive::off(),
+            Some(ad) => {
+                for (axis, adapted) in axes.iter_mut().zip(&ad.axes) {
+                    let coefficients = AxisParams {
+                        hosmdo1: adapted.hosmdo1.coefficients,
+                        hosmdo2: adapted.hosmdo2.coefficients,
+                        hosmdo3: adapted.hosmdo3.coefficients,
+                        ..axis.to_core()
+                    };
+                    *axis = HosmdoAxisParams::from_core(&coefficients);
+                }
+                let bound = |f: fn(&AdaptiveAxis) -> [f64; 3]| {
+                    ad.axes.each_ref().map(|a| {
+                        let [hosmdo1, hosmdo2, hosmdo3] = f(a);
+                        HosmdoDerivativeBounds {
+                            hosmdo1,
+                            hosmdo2,
+                            hosmdo3,
+                        }
+                    })
+                };
+                HosmdoAdaptive {
+                    enabled: 1,
+                    reserved: 0,
+                    time_constant: ad.law.time_constant,
+                    target: ad.law.target,
+                    rate: ad.law.rate,
+                    bounds: bound(|a| [a.hosmdo1.min, a.hosmdo2.min, a.hosmdo3.min]),
+                    maxima: bound(|a| [a.hosmdo1.max, a.hosmdo2.max, a.hosmdo3.max]),
+                }
+            }
+        };
         Self {
-            axes: p.axes.each_ref().map(HosmdoAxisParams::from_core),
+            axes,
+            adaptive,
             inertia: p.inertia,
             actuator_time_constant: p.actuator_time_constant,
             actuator_delay: p.actuator_delay,
@@ -382,8 +471,40 @@ impl HosmdoParams {
         if !(self.start_time.is_finite() && self.start_time.abs() <= MAX_SECONDS) {
             return Err(c"start_time");
         }
+        let given = self.axes.map(HosmdoAxisParams::to_core);
+        if self.adaptive.reserved != 0 {
+            return Err(c"adaptive.reserved");
+        }
+        let (axes, adaptation) = match self.adaptive.enabled {
+            0 => (given, None),
+            1 => {
+                let ad = &self.adaptive;
+                let core_bounds = |b: &[HosmdoDerivativeBounds; 3]| {
+                    b.map(|b| DerivativeBounds {
+                        hosmdo1: b.hosmdo1,
+                        hosmdo2: b.hosmdo2,
+                        hosmdo3: b.hosmdo3,
+                    })
+                };
+                let (bounds, maxima) = (core_bounds(&ad.bounds), core_bounds(&ad.maxima));
+                let law = AdaptationLaw {
+                    time_constant: ad.time_constant,
+                    target: ad.target,
+                    rate: ad.rate,
+                };
+                let adaptation = Adaptation::new(law, &given, &bounds, &maxima);
+                let mut axes = given;
+                for (a, axis) in axes.iter_mut().enumerate() {
+                    *axis = axis
+                        .with_gain_rule(GainRule::Adaptive, &bounds[a], a)
+                        .map_err(|e| e.name().map_or(c"adaptive", fields::c_field))?;
+                }
+                (axes, Some(adaptation))
+            }
+            _ => return Err(c"adaptive.enabled"),
+        };
         let p = ControllerParams {
-            axes: self.axes.map(HosmdoAxisParams::to_core),
+            axes,
             inertia: self.inertia,
             actuator_time_constant: self.actuator_time_constant,
             actuator_delay: self.actuator_delay,
@@ -393,7 +514,7 @@ impl HosmdoParams {
             command_limit: self.command_limit,
             initial_torque: self.initial_torque,
             delay_capacity: self.delay_capacity as usize,
-            adaptation: None,
+            adaptation,
         };
         match p.validate() {
             Ok(()) => Ok(p),

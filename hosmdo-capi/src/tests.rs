@@ -437,3 +437,131 @@ fn the_gain_rule_gives_the_cores_betas_and_refuses_by_status() {
     }
     assert_eq!(p, paper, "a refused call changed the parameters");
 }
+
+/// The adaptive rule as the controller FMU's `adaptive.ssv` sets it: HOSMDO2 on Table 1's
+/// shape from 0.1 up to 400, HOSMDO1 on Levant's coefficients at 2, HOSMDO3 at 0.1.
+fn adaptive_params() -> HosmdoParams {
+    let mut p = HosmdoParams::paper();
+    for axis in &mut p.axes {
+        axis.hosmdo1_beta = [3.0, 4.16, 3.06, 1.1];
+        axis.k1 = 3.9;
+        axis.k2 = 12.0;
+    }
+    let floor = HosmdoDerivativeBounds {
+        hosmdo1: 2.0,
+        hosmdo2: 0.1,
+        hosmdo3: 0.1,
+    };
+    p.adaptive = HosmdoAdaptive {
+        enabled: 1,
+        bounds: [floor; 3],
+        maxima: [HosmdoDerivativeBounds {
+            hosmdo2: 400.0,
+            ..floor
+        }; 3],
+        ..HosmdoAdaptive::off()
+    };
+    p
+}
+
+#[test]
+fn the_adaptive_rule_is_the_cores_bit_for_bit_and_survives_a_save() {
+    let p = adaptive_params();
+    let core = p.to_core().unwrap();
+    assert!(core.adaptation.is_some());
+    // The conversion is lossless: what the library reports is what it was given.
+    assert_eq!(HosmdoParams::from_core(&core, 0.0), p);
+    let mut reference = AttitudeController::new(core).unwrap();
+    let mut buf = StateBuf::new();
+    assert_eq!(init(&mut buf, &p, &mut []), HOSMDO_OK);
+    let mut out = HosmdoOutputs::default();
+    let mut snapshot = None;
+    for k in 0..2000 {
+        let x = inputs(k);
+        let t = (k as i64 * 1_000_000) as f64 / 1e9;
+        let want = reference.update(&x.to_sample(), t, 1e-3, &mut []).unwrap();
+        // SAFETY: valid pointers.
+        assert_eq!(
+            unsafe { hosmdo_step(buf.ptr(), &x, 1e-3, &mut out) },
+            HOSMDO_OK
+        );
+        assert_eq!(
+            bits(&out),
+            bits(&HosmdoOutputs::from_core(&want, t)),
+            "k = {k}"
+        );
+        if k == 999 {
+            snapshot = Some(saved(&mut buf));
+        }
+    }
+    // The synthetic inputs move HOSMDO2's bounds, so the comparison covers adapted betas.
+    let used = reference
+        .observer_gains(hosmdo_control::Axis::Pitch)
+        .hosmdo2;
+    assert_ne!(used, core.axes[1].hosmdo2, "the bound never moved");
+    // A restored state continues with the adapted betas, bit for bit.
+    let bytes = snapshot.unwrap();
+    let mut restored = StateBuf::new();
+    // SAFETY: valid buffers.
+    let s = unsafe {
+        hosmdo_restore(
+            restored.ptr(),
+            HOSMDO_STATE_SIZE,
+            bytes.as_ptr(),
+            bytes.len(),
+            ptr::null_mut(),
+            0,
+        )
+    };
+    assert_eq!(s, HOSMDO_OK);
+    let mut again = StateBuf::new();
+    assert_eq!(init(&mut again, &p, &mut []), HOSMDO_OK);
+    let mut other = HosmdoOutputs::default();
+    for k in 0..2000 {
+        // SAFETY: valid pointers.
+        assert_eq!(
+            unsafe { hosmdo_step(again.ptr(), &inputs(k), 1e-3, &mut other) },
+            HOSMDO_OK
+        );
+        if k >= 1000 {
+            // SAFETY: valid pointers.
+            let s = unsafe { hosmdo_step(restored.ptr(), &inputs(k), 1e-3, &mut out) };
+            assert_eq!(s, HOSMDO_OK);
+            assert_eq!(bits(&out), bits(&other), "k = {k}");
+        }
+    }
+}
+
+#[test]
+fn the_adaptive_fields_are_named_when_refused() {
+    type Breaker = fn(&mut HosmdoAdaptive);
+    let cases: [(Breaker, &str); 7] = [
+        (|a| a.enabled = 2, "adaptive.enabled"),
+        (|a| a.reserved = 1, "adaptive.reserved"),
+        (|a| a.rate = f64::NAN, "adaptive.rate"),
+        (|a| a.target = 1.0, "adaptive.target"),
+        (|a| a.time_constant = 0.0, "adaptive.time_constant"),
+        (
+            |a| a.maxima[1].hosmdo2 = f64::INFINITY,
+            "adaptive.maxima[1].hosmdo2",
+        ),
+        // Table 1's HOSMDO3 top beta 0.01 at L = 1e-6 leaves the beta range.
+        (|a| a.bounds[2].hosmdo3 = 1e-6, "adaptive.bounds[2].hosmdo3"),
+    ];
+    for (f, want) in cases {
+        let mut p = adaptive_params();
+        f(&mut p.adaptive);
+        let mut field: *const c_char = ptr::null();
+        // SAFETY: valid pointers.
+        let s = unsafe { hosmdo_params_validate(&p, &mut field) };
+        assert_eq!(s, HOSMDO_ERR_INVALID_PARAMETER, "{want}");
+        // SAFETY: a static C string.
+        assert_eq!(unsafe { CStr::from_ptr(field) }.to_str().unwrap(), want);
+    }
+    // Off, the adaptive fields are not looked at.
+    let mut p = HosmdoParams::paper();
+    p.adaptive.rate = f64::NAN;
+    let mut field: *const c_char = ptr::null();
+    // SAFETY: valid pointers.
+    assert_eq!(unsafe { hosmdo_params_validate(&p, &mut field) }, HOSMDO_OK);
+}

@@ -4,7 +4,8 @@ The paper's 50 s closed loop runs through the packaged FMUs (``cosim.py``, Gauss
 t_k the controller's inputs are set, u(t_k) and the estimates are read, then every FMU
 steps). The same inputs, sample by sample, then go through ``hosmdo_step`` of
 ``libhosmdo_capi.so`` via ctypes, and every command and estimate must have the same bits, in
-every discretization (and with the virtual sensor and the reduced law).
+every discretization (and with the virtual sensor, the reduced law and the adaptive gain rule of
+presets/controller/adaptive.ssv).
 
 Needs ``cargo xtask dist`` (the FMUs in target/fmu, the library in target/release).
 """
@@ -26,11 +27,36 @@ LIB_PATH = ROOT / "target" / "release" / "libhosmdo_capi.so"
 STEP = 1e-3
 STOP = 50.0
 
-# hosmdo_capi.h, mirrored: 49 doubles, then delay_capacity, mode, torque_source, discretization.
+# hosmdo_capi.h, mirrored: 49 doubles (per axis k1, k2, k3 and the 10 betas, then the rest), then
+# delay_capacity, mode, torque_source, discretization, then hosmdo_adaptive_t: time_constant,
+# target, rate, bounds[3] and maxima[3] (HOSMDO1, 2, 3 each), enabled, reserved.
+class Adaptive(ctypes.Structure):
+    _fields_ = [("time_constant", ctypes.c_double), ("target", ctypes.c_double), ("rate", ctypes.c_double),
+                ("bounds", ctypes.c_double * 9), ("maxima", ctypes.c_double * 9),
+                ("enabled", ctypes.c_uint32), ("reserved", ctypes.c_uint32)]
+
+
 class Params(ctypes.Structure):
     _fields_ = [("doubles", ctypes.c_double * 49), ("delay_capacity", ctypes.c_uint32),
                 ("mode", ctypes.c_int32), ("torque_source", ctypes.c_int32),
-                ("discretization", ctypes.c_int32)]
+                ("discretization", ctypes.c_int32), ("adaptive", Adaptive)]
+
+
+AXES = ("roll", "pitch", "yaw")
+BETAS = [f"hosmdo1.beta{i}" for i in range(4)] + [f"hosmdo{o}.beta{i}" for o in (2, 3) for i in range(3)]
+
+
+def adaptive_preset() -> dict:
+    import xml.etree.ElementTree as ET
+
+    ns = "{http://ssp-standard.org/SSP1/SystemStructureParameterValues}"
+    out = {}
+    for p in ET.parse(ROOT / "presets" / "controller" / "adaptive.ssv").getroot().iter(f"{ns}Parameter"):
+        for kind, cast in (("Real", float), ("Integer", int)):
+            v = p.find(f"{ns}{kind}")
+            if v is not None:
+                out[p.get("name")] = cast(v.get("value"))
+    return out
 
 
 N_INPUTS = 21  # attitude 3, body_rates 3, torque 3, reference 3 x (angle, d1, d2, d3)
@@ -45,6 +71,7 @@ CONFIGS = {
     "euler": ({"discretization": 3}, STOP),
     "virtual_sensor": ({"torque_source": 2}, 10.0),
     "reduced_euler": ({"mode": 2, "discretization": 3}, 10.0),
+    "adaptive": (adaptive_preset(), STOP),
 }
 
 
@@ -53,6 +80,8 @@ def lib():
     if not LIB_PATH.exists():
         pytest.fail(f"{LIB_PATH} is missing: run `cargo xtask dist` first")
     lib = ctypes.CDLL(str(LIB_PATH))
+    # The mirror must be the header's size: hosmdo_params_default writes all of it.
+    assert ctypes.sizeof(Params) == 49 * 8 + 4 * 4 + 21 * 8 + 2 * 4
     lib.hosmdo_params_default.argtypes = [ctypes.POINTER(Params)]
     lib.hosmdo_init.argtypes = [ctypes.c_void_p, ctypes.c_size_t, ctypes.POINTER(Params),
                                 ctypes.c_void_p, ctypes.c_size_t]
@@ -69,6 +98,18 @@ def run_c(lib, fmu_params: dict, inputs: np.ndarray) -> np.ndarray:
     p.mode = fmu_params.get("mode", 1) - 1
     p.torque_source = fmu_params.get("torque_source", 1) - 1
     p.discretization = fmu_params.get("discretization", 1) - 1
+    if fmu_params.get("gain_rule") == 4:  # adaptive: the FMU's parameters in the C struct
+        for a, axis in enumerate(AXES):
+            names = [f"{axis}.k{i}" for i in (1, 2, 3)] + [f"{axis}.{b}" for b in BETAS]
+            for i, name in enumerate(names):
+                p.doubles[13 * a + i] = fmu_params[name]
+            for o in range(3):
+                p.adaptive.bounds[3 * a + o] = fmu_params[f"{axis}.hosmdo{o + 1}.L"]
+                p.adaptive.maxima[3 * a + o] = fmu_params[f"{axis}.hosmdo{o + 1}.L_max"]
+        p.adaptive.time_constant = fmu_params["adaptive.time_constant"]
+        p.adaptive.target = fmu_params["adaptive.target"]
+        p.adaptive.rate = fmu_params["adaptive.rate"]
+        p.adaptive.enabled = 1
     size = ctypes.c_size_t()
     assert lib.hosmdo_delay_buffer_size(ctypes.byref(p), ctypes.byref(size)) == 0
     delay = (ctypes.c_double * max(1, size.value // 8))()

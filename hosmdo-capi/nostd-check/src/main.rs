@@ -1,13 +1,15 @@
 //! A bare-metal-style consumer of `hosmdo-control`: no `std`, no allocator, no Rust runtime,
 //! `main` called by the C start-up code. It runs the controller with the virtual sensor on a
-//! delay buffer on the stack and exits 0 when the commands stay finite.
+//! delay buffer on the stack and the adaptive gain rule, and exits 0 when the commands stay
+//! finite.
 #![no_std]
 #![no_main]
 
 use core::panic::PanicInfo;
 
 use hosmdo_control::{
-    AttitudeController, CommandSample, ControllerParams, Sample, TorqueSource,
+    Adaptation, AdaptationLaw, AttitudeController, AxisParams, CommandSample, ControllerParams,
+    DerivativeBounds, GainRule, Sample, TorqueSource,
 };
 
 #[panic_handler]
@@ -23,9 +25,29 @@ pub extern "C" fn rust_eh_personality() {}
 
 #[no_mangle]
 pub extern "C" fn main(_argc: i32, _argv: *const *const u8) -> i32 {
+    // HOSMDO2 adapted from L = 0.1 up to 400 on Table 1's shape, the others fixed at 1.
+    let floor = DerivativeBounds {
+        hosmdo2: 0.1,
+        ..DerivativeBounds::default()
+    };
+    let ceiling = DerivativeBounds {
+        hosmdo2: 400.0,
+        ..DerivativeBounds::default()
+    };
+    let given = [AxisParams::PAPER; 3];
+    let Ok(axis) = AxisParams::PAPER.with_gain_rule(GainRule::Adaptive, &floor, 0) else {
+        return 3;
+    };
     let params = ControllerParams {
         torque_source: TorqueSource::VirtualSensor,
         delay_capacity: 41,
+        axes: [axis; 3],
+        adaptation: Some(Adaptation::new(
+            AdaptationLaw::default(),
+            &given,
+            &[floor; 3],
+            &[ceiling; 3],
+        )),
         ..ControllerParams::default()
     };
     let Ok(mut controller) = AttitudeController::new(params) else {
