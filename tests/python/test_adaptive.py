@@ -70,35 +70,34 @@ def test_under_gusts_it_is_18_times_below_table_1(figures):
     assert np.all(table1 / rms >= 18), table1 / rms
 
 
-def top_betas(plant: dict) -> np.ndarray:
+def top_betas(plant: dict, csv) -> np.ndarray:
     """HOSMDO2's top beta in use per axis over 40-50 s of the adaptive preset (rows: time)."""
     names = [f"controller.{a}.hosmdo2.beta2_used" for a in ("roll", "pitch", "yaw")]
-    csv = ROOT / "target" / "test_adaptive_betas.csv"
     cmd = [str(ssprun_master.binary()), "run", str(ssprun_master.SSP), "--quiet",
            "--ssv", f"controller={PRESETS / 'adaptive.ssv'}", "--output", str(csv), "--signals", ",".join(names)]
     for name, value in {**cosim.PAPER_DISTURBANCE, **plant}.items():
         cmd += ["--set", f"plant.{name}={ssprun_master._text(value)}"]
     subprocess.run(cmd, check=True)
     data = ssprun_master.read_csv(csv)
-    csv.unlink()
     return data[data[:, 0] >= 40.0, 1:]
 
 
-def test_the_rule_raises_hosmdo2_under_gusts_and_keeps_it_at_its_floor_under_noise():
+def test_the_rule_raises_hosmdo2_under_gusts_and_keeps_it_at_its_floor_under_noise(tmp_path):
     # Table 1's HOSMDO2 shape: top beta 0.1 L, so the floor L = 0.1 is 0.01 and L_max = 400 is 40.
     # Measured over 40-50 s: noise 0.01 throughout; gusts between 2.8 and 7.2 (L around 50).
-    noisy, gusty = top_betas(CONDITIONS["noise"]), top_betas(CONDITIONS["gusts"])
+    noisy = top_betas(CONDITIONS["noise"], tmp_path / "noise.csv")
+    gusty = top_betas(CONDITIONS["gusts"], tmp_path / "gusts.csv")
     assert np.all(noisy >= 0.01 - 1e-12) and np.all(noisy <= 0.011), (noisy.min(), noisy.max())
     assert np.all(gusty >= 1.0) and np.all(gusty <= 40.0), (gusty.min(axis=0), gusty.max(axis=0))
 
 
-def test_the_rule_by_name_on_the_command_line_is_the_preset():
+def test_the_rule_by_name_on_the_command_line_is_the_preset(tmp_path):
     # --set controller.gain_rule=adaptive over the preset's Reals gives the same run bit for bit.
     signals = "plant.phi_true,plant.theta_true,plant.psi_true"
     reals = {n: v for n, v in tune.read_ssv(PRESETS / "adaptive.ssv").items() if n != "gain_rule"}
     runs = []
     for how in ("preset", "by name"):
-        csv = ROOT / "target" / f"test_adaptive_{how.replace(' ', '_')}.csv"
+        csv = tmp_path / f"{how.replace(' ', '_')}.csv"
         cmd = [str(ssprun_master.binary()), "run", str(ssprun_master.SSP), "--quiet", "--stop", "5",
                "--output", str(csv), "--signals", signals]
         if how == "preset":
@@ -108,5 +107,4 @@ def test_the_rule_by_name_on_the_command_line_is_the_preset():
             cmd += ["--set", "controller.gain_rule=adaptive"]
         subprocess.run(cmd, check=True)
         runs.append(csv.read_bytes())
-        csv.unlink()
     assert runs[0] == runs[1]
