@@ -1,13 +1,16 @@
 #!/usr/bin/env python3
 """Searches the controller's bounds L and feedback gains k for a noise and gust level.
 
-The runs are the paper's scenario (``cosim.run_closed_loop``: the three FMUs, 1 ms, implicit
-observers, d_tau = (0.05, -0.05, 0.05) N m) with the plant's own sensor noise and gust
-parameters. The betas follow the controller's ``gain_rule = scaled``: HOSMDO1 takes Levant's
+The runs are the paper's scenario (target/fmu/QuadrotorAttitudeLoop.ssp: the three FMUs, 1 ms,
+implicit observers, d_tau = (0.05, -0.05, 0.05) N m) with the plant's own sensor noise and gust
+parameters, each a case of the study runner (docs/studies.md) run by ssprun, a batch of them on
+a local Dask cluster (``--workers``, default 2; the figures are those of ``cosim.run_closed_loop``
+bit for bit, only faster). The betas follow the controller's ``gain_rule = scaled``: HOSMDO1 takes Levant's
 coefficients and HOSMDO2, HOSMDO3 Table 1's, each scaled by its bound L per axis
 (docs/equations.md, "Gain design beyond Table 1").
 
-The search is a coordinate search, serial: each parameter in turn is multiplied and divided
+The search is a coordinate search, sequential (the two moves of a parameter are run at once,
+the second again if the first is kept): each parameter in turn is multiplied and divided
 by a factor on all three axes at once (the axes barely couple, so one run judges three
 moves), and an axis keeps a move when its RMS under the given condition falls while its
 noise-free RMS stays within Table 2 / 10. The factors shrink each round. The result is
@@ -151,12 +154,55 @@ def condition(args) -> dict[str, float]:
     return plant
 
 
-def rms(controller, plant) -> np.ndarray:
-    r = cosim.run_closed_loop(controller=controller, plant=plant)
-    return np.full(3, np.inf) if r.diverged_at is not None else r.rms_deg()
+class Runs:
+    """The search's closed loops as cases of the study runner (studies/study, docs/studies.md):
+    each run is one ssprun process on target/fmu/QuadrotorAttitudeLoop.ssp (the paper's scenario
+    as ``cosim.run_closed_loop`` runs it, bit for bit), a batch runs on a local Dask cluster of
+    ``workers`` (serially for 1). The figure is the RMS over the last 10 s (the paper's 40-50 s).
+    A run that diverges or fails counts as infinitely bad."""
+
+    def __init__(self, workers: int, stop: float = 50.0):
+        sys.path.insert(0, str(cosim.ROOT / "studies"))
+        from study import case, run, spec
+
+        self.case = case
+        self.job = case.Job(ssprun=run.ssprun_binary(None), ssp=str(cosim.FMU_DIR / "QuadrotorAttitudeLoop.ssp"),
+                            arguments=("--algorithm", "gauss-seidel"), step=1e-3, stop=stop, timeout=900.0,
+                            metrics=spec.load_metrics({"window": [stop - 10.0, stop]}))
+        self.client = self.cluster = None
+        if workers > 1:
+            from distributed import Client, LocalCluster
+
+            self.cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                                        dashboard_address=":0", silence_logs=50)
+            self.client = Client(self.cluster)
+
+    def close(self) -> None:
+        if self.client is not None:
+            self.client.close()
+            self.cluster.close()
+
+    def rms(self, controller, plant) -> np.ndarray:
+        return self.many([(controller, plant)])[0]
+
+    def many(self, runs: list[tuple[dict, dict]]) -> list[np.ndarray]:
+        sets = [[f"controller.{k}={_text(v)}" for k, v in c.items()] + [f"plant.{k}={_text(v)}" for k, v in p.items()]
+                for c, p in runs]
+        if self.client is None:
+            rows = [self.case.run(self.job, i, s) for i, s in enumerate(sets)]
+        else:
+            rows = self.client.gather(self.client.map(self.case.run, [self.job] * len(sets), range(len(sets)), sets,
+                                                      pure=False))
+        return [np.array([r[f"rms_{ch}_deg"] for ch in ("roll", "pitch", "yaw")]) if r["outcome"] == "ok"
+                else np.full(3, np.inf) for r in rows]
 
 
-def search(args, log) -> Point:
+def _text(v: float | int) -> str:
+    return str(v) if isinstance(v, (int, np.integer)) else repr(float(v))
+
+
+def search(args, runs: Runs, log) -> Point:
+    rms = runs.rms
     plant = condition(args)
     limit = TABLE2 / 10
     best = Point.start()
@@ -172,14 +218,21 @@ def search(args, log) -> Point:
     for rnd in range(args.rounds):
         for name in searched:
             factor = FACTORS[name] ** (0.5 ** rnd)
+            # Both moves from the same point and their noise-free runs at once, in parallel; the
+            # second move is run again only if the first one is kept (the search is sequential).
+            moves = {f: best.moved(name, f) for f in (factor, 1 / factor)}
+            figures = runs.many([(m.controller(), p) for m in moves.values() for p in (plant, {})])
+            ahead = {f: (m, figures[2 * i], figures[2 * i + 1]) for i, (f, m) in enumerate(moves.items())}
+            start = best
             for f in (factor, 1 / factor):
-                cand = best.moved(name, f)
-                obj = rms(cand.controller(), plant)
+                cand, obj, clean = ahead[f]
+                if best is not start:
+                    cand = best.moved(name, f)
+                    obj, clean = runs.many([(cand.controller(), plant), (cand.controller(), {})])
                 better = obj < best_obj
                 if not better.any():
                     log(f"round {rnd + 1}, {name} x {f:.3g}: {obj} (no axis better)")
                     continue
-                clean = rms(cand.controller(), {})
                 keep = better & (clean <= limit)
                 log(f"round {rnd + 1}, {name} x {f:.3g}: {obj}, noise-free {clean}, better on axes "
                     f"{[cosim.AXES[a] for a in np.flatnonzero(keep)]}")
@@ -217,7 +270,18 @@ def main() -> None:
     ap.add_argument("--search", nargs="+", choices=sorted(FACTORS),
                     help="what to move (default: hosmdo1.L k1 k2 for noise, hosmdo2.L k1 k2 for gusts)")
     ap.add_argument("--out", type=pathlib.Path, required=True, help="the .ssv to write")
+    ap.add_argument("--workers", type=int, default=2,
+                    help="workers of the local Dask cluster the runs go to (1: serially in this process)")
     args = ap.parse_args()
+    runs = Runs(args.workers)
+    try:
+        tune(args, runs)
+    finally:
+        runs.close()
+
+
+def tune(args, runs: Runs) -> None:
+    rms = runs.rms
 
     report_path = args.out.with_suffix(".report.txt")
     lines: list[str] = []
@@ -233,7 +297,7 @@ def main() -> None:
         params = paper_controller()
         comment = "Table 1 of the paper, written out (the controller's defaults)"
     else:
-        best = search(args, log)
+        best = search(args, runs, log)
         params = plain_parameters(best.controller())
         comment = (f"gain_rule scaled, HOSMDO1 on Levant's coefficients, HOSMDO2/3 on Table 1's: "
                    f"{best.describe()}; searched for plant {plant}")

@@ -396,3 +396,20 @@ def test_the_stability_maps_figures(tmp_path):
             r = by[("proposed", T_a, t_d)]
             assert stable(r) and max(r["rms_roll_deg"], r["rms_pitch_deg"], r["rms_yaw_deg"]) < 1e-3, r
         assert by[("proposed", T_a, 0.07)]["outcome"] == "diverged"
+
+
+def test_the_tuners_runs_on_the_study_runner_are_cosims_bit_for_bit():
+    """scripts/tune.py judges its candidates through the study runner: the figures of
+    cosim.run_closed_loop, under sensor noise, with a preset's gains."""
+    import cosim
+    import tune
+
+    controller = tune.read_ssv(ROOT / "presets" / "controller" / "noise.ssv")
+    plant = {"noise.angle_std": 1e-4, "noise.rate_std": 1e-3, "noise.torque_std": 1e-4, "noise.seed": 3}
+    runs = tune.Runs(workers=1, stop=12.0)
+    ours = runs.rms(controller, plant)
+    theirs = cosim.run_closed_loop(stop=12.0, controller=controller, plant=plant).rms_deg(2.0, 12.0)
+    assert np.all(np.isfinite(ours)) and np.all(ours > 1e-3)
+    # The runs are the same bit for bit; the RMS sums in another order (1-D here, a column of a
+    # 2-D array in cosim), so the last bit may differ.
+    np.testing.assert_allclose(ours, theirs, rtol=1e-13, atol=0)
