@@ -9,7 +9,6 @@ use serde::{Deserialize, Serialize};
 
 use crate::logging::{Logger, Status, CAT_DISCARD, CAT_EVENTS};
 use crate::model::{Fmi2Model, Point, StepError, Values};
-use crate::model_description;
 use crate::time::{communication_point_tolerance, Step, Time, TICKS_PER_SECOND};
 use crate::variables::{Access, Causality, TableBuilder, VariableTable};
 
@@ -158,7 +157,9 @@ pub fn model_magic<M: Fmi2Model>(base: u64) -> u64 {
 pub struct Interface<M: Fmi2Model> {
     pub table: VariableTable,
     pub vars: M::Vars,
-    pub guid: String,
+    /// [`crate::ModelInfo::guid`], fixed when the binary was built; each FMU crate's
+    /// `model_description` test checks it against the committed description.
+    pub guid: &'static str,
 }
 
 impl<M: Fmi2Model> Interface<M> {
@@ -166,17 +167,19 @@ impl<M: Fmi2Model> Interface<M> {
         let mut b = TableBuilder::new();
         let vars = M::declare(&mut b);
         let table = b.finish();
-        let guid = model_description::guid(&M::info(), &table)
-            .unwrap_or_else(|e| format!("invalid model description: {e}"));
-        Interface { table, vars, guid }
+        Interface {
+            table,
+            vars,
+            guid: M::info().guid,
+        }
     }
 }
 
 impl<M: Fmi2Model> Interface<M> {
     /// The interface of `M`, built once per process and shared by all its instances: declaring
-    /// the table and hashing the model description for the GUID is most of the cost of an
-    /// instantiation, and a Monte Carlo study makes tens of thousands of instances. (Rust has
-    /// no generic statics, hence one small map keyed by type, locked only here.)
+    /// the table is most of the cost of a first instantiation, and a Monte Carlo study makes
+    /// tens of thousands of instances. (Rust has no generic statics, hence one small map keyed
+    /// by type, locked only here.)
     pub fn shared() -> &'static Interface<M> {
         type Shared = &'static (dyn Any + Send + Sync);
         static MADE: Mutex<Vec<(TypeId, Shared)>> = Mutex::new(Vec::new());
@@ -223,7 +226,7 @@ impl<M: Fmi2Model> Instance<M> {
             tentative: state.values.clone(),
             table,
             vars,
-            guid: guid.as_str(),
+            guid,
             state,
             snapshots: Vec::new(),
         }

@@ -72,6 +72,18 @@ pub fn check_committed_model_description<M: Fmi2Model>(
             path.display()
         ));
     }
+    // The description is current; the GUID built into the binary must be its GUID (a build
+    // script that did not rerun, or a crate without one, would refuse every instantiation).
+    let generated = model_description::guid(&M::info(), &instance::Interface::<M>::new().table)?;
+    if M::info().guid != generated {
+        return Err(format!(
+            "the GUID built into {} is {:?}, its model description's is {generated}: the \
+             crate's build.rs must read {} (include fmi2-export/build/committed_guid.rs)",
+            M::info().model_name,
+            M::info().guid,
+            path.display()
+        ));
+    }
     Ok(())
 }
 

@@ -14,6 +14,12 @@ pub struct ModelInfo {
     pub model_identifier: &'static str,
     pub description: &'static str,
     pub version: &'static str,
+    /// The GUID of the committed `modelDescription/<model_name>.xml`, fixed when the binary is
+    /// built (an FMU crate's build script reads it with
+    /// `fmi2-export/build/committed_guid.rs`), so no instantiation hashes a description.
+    /// [`crate::check_committed_model_description`] fails when it is not the GUID the
+    /// variable table generates.
+    pub guid: &'static str,
     /// `DefaultExperiment`.
     pub default_experiment: DefaultExperiment,
 }

@@ -477,6 +477,7 @@ mod tests {
             model_identifier: "demo",
             description: "a <demo> & more",
             version: "0.1.0",
+            guid: "",
             default_experiment: DefaultExperiment {
                 start_time: 0.0,
                 stop_time: 50.0,

@@ -82,6 +82,7 @@ impl Fmi2Model for Integrator {
             model_identifier: "integrator",
             description: "test",
             version: "0",
+            guid: "{test-model-without-a-committed-description}",
             default_experiment: DefaultExperiment {
                 start_time: 0.0,
                 stop_time: 1.0,
@@ -234,7 +235,7 @@ impl Fmi2Model for Panicky {
 struct Host<M: Fmi2Model> {
     c: fmi2Component,
     name: String,
-    guid: String,
+    guid: &'static str,
     _callbacks: Box<fmi2CallbackFunctions>,
     _model: std::marker::PhantomData<M>,
 }
@@ -265,7 +266,7 @@ impl<M: Fmi2Model> Host<M> {
         install_recorder();
         let guid = Interface::<M>::new().guid;
         let cb = callbacks();
-        let c = unsafe { instantiate::<M>(name, &guid, &cb, false) };
+        let c = unsafe { instantiate::<M>(name, guid, &cb, false) };
         assert!(!c.is_null(), "instantiate {name}: {:?}", logs_of(name));
         Host {
             c,
@@ -550,7 +551,7 @@ fn freed_double_freed_and_foreign_handles_are_refused_without_touching_memory() 
     install_recorder();
     let guid = Interface::<Integrator>::new().guid;
     let cb = callbacks();
-    let c = unsafe { instantiate::<Integrator>("freed", &guid, &cb, false) };
+    let c = unsafe { instantiate::<Integrator>("freed", guid, &cb, false) };
     assert!(!c.is_null());
     unsafe {
         ffi::free_instance::<Integrator>(c);
@@ -577,7 +578,7 @@ fn a_stale_handle_does_not_drive_the_instance_made_after_it() {
     install_recorder();
     let guid = Interface::<Integrator>::new().guid;
     let cb = callbacks();
-    let stale = unsafe { instantiate::<Integrator>("stale", &guid, &cb, false) };
+    let stale = unsafe { instantiate::<Integrator>("stale", guid, &cb, false) };
     unsafe { ffi::free_instance::<Integrator>(stale) };
     let fresh: Vec<Host<Integrator>> = (0..50).map(|i| Host::new(&format!("fresh{i}"))).collect();
     unsafe {
@@ -594,7 +595,7 @@ fn instantiate_checks_every_argument_before_building_anything() {
     unsafe {
         for (name, why) in [("  \t", "blank"), ("", "empty")] {
             assert!(
-                instantiate::<Integrator>(name, &guid, &cb, false).is_null(),
+                instantiate::<Integrator>(name, guid, &cb, false).is_null(),
                 "{why}"
             );
         }
@@ -604,7 +605,7 @@ fn instantiate_checks_every_argument_before_building_anything() {
             .unwrap()
             .contains("Wrong GUID {0}"));
         let name = CString::new("me").unwrap();
-        let g = CString::new(guid.clone()).unwrap();
+        let g = CString::new(guid).unwrap();
         let no_cb = ffi::instantiate::<Integrator>(
             name.as_ptr(),
             fmi2Type_fmi2CoSimulation,
@@ -726,7 +727,7 @@ fn a_panic_in_any_model_function_becomes_a_logged_error_of_that_instance_only() 
                                 // A state made while the model was sane, then judged.
                                 let bytes = {
                                     let st = &h.instance().state;
-                                    state::serialize(st, &h.guid).unwrap()
+                                    state::serialize(st, h.guid).unwrap()
                                 };
                                 h.restore_bytes(&bytes)
                             }
@@ -926,7 +927,7 @@ fn serialized_state_round_trips_bit_exactly_and_its_size_is_exact() {
     let bytes = h.serialize();
     assert_eq!(
         bytes.len(),
-        state::serialized_size(&h.instance().state, &h.guid).unwrap()
+        state::serialized_size(&h.instance().state, h.guid).unwrap()
     );
     h.ok(h.step(0.1, 0.1));
     let after_two = h.get_real(VR_X).unwrap();
@@ -964,7 +965,7 @@ fn foreign_or_damaged_bytes_are_refused_with_the_reason() {
     let h = Host::<Integrator>::initialized("damaged");
     let bytes = h.serialize();
     let refuse = |b: &[u8], why: &str| {
-        let e = state::deserialize::<Integrator>(b, &h.guid).unwrap_err();
+        let e = state::deserialize::<Integrator>(b, h.guid).unwrap_err();
         assert!(e.contains(why), "expected {why:?} in {e:?}");
     };
     let mut wrong_magic = bytes.clone();

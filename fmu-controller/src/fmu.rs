@@ -414,6 +414,7 @@ impl Fmi2Model for ControllerFmu {
                 step_size: 1e-3,
             },
         }
+            guid: env!("FMU_GUID"),
     }
 
     fn declare(t: &mut TableBuilder) -> Vars {

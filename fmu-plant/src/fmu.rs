@@ -115,6 +115,7 @@ impl Fmi2Model for PlantFmu {
             description: "Quadrotor attitude dynamics: ZYX Euler kinematics, rigid body with \
                           gyroscopic coupling, first-order-plus-time-delay actuator per axis",
             version: env!("CARGO_PKG_VERSION"),
+            guid: env!("FMU_GUID"),
             default_experiment: DefaultExperiment {
                 start_time: 0.0,
                 stop_time: 50.0,

@@ -68,6 +68,7 @@ impl Fmi2Model for AttitudeReference {
             description: "Desired quadrotor attitude (ZYX Euler angles) and its first three \
                           time derivatives, analytic",
             version: env!("CARGO_PKG_VERSION"),
+            guid: env!("FMU_GUID"),
             default_experiment: DefaultExperiment {
                 start_time: 0.0,
                 stop_time: 50.0,

@@ -283,6 +283,7 @@ impl Fmi2Model for RotorPlantFmu {
                           priorities, four lagged and delayed rotors, rigid body as a unit \
                           quaternion; the QuadrotorAttitudePlant contract",
             version: env!("CARGO_PKG_VERSION"),
+            guid: env!("FMU_GUID"),
             default_experiment: DefaultExperiment {
                 start_time: 0.0,
                 stop_time: 50.0,
