@@ -10,7 +10,7 @@ use serde::{Deserialize, Serialize};
 use crate::logging::{Logger, Status, CAT_DISCARD, CAT_EVENTS};
 use crate::model::{Fmi2Model, Point, StepError, Values};
 use crate::time::{communication_point_tolerance, Step, Time, TICKS_PER_SECOND};
-use crate::variables::{Access, Causality, TableBuilder, VariableTable};
+use crate::variables::{Access, Causality, Role, TableBuilder, VariableTable};
 
 /// The states of the FMI 2.0 co-simulation calling sequence.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -100,6 +100,11 @@ pub struct InstanceState<M: Fmi2Model> {
     pub inputs_set: bool,
     /// The outputs in `values` are not those of the current point and must be recalculated.
     pub outputs_stale: bool,
+    /// The on-demand outputs in `values` are those of the current point: cleared whenever the
+    /// other outputs are recalculated. Not serialized: a state read back recomputes them
+    /// when they are asked for, which gives the same bits.
+    #[serde(skip)]
+    pub on_demand_fresh: bool,
     pub last_successful_time: Time,
     pub terminated: bool,
 }
@@ -116,6 +121,7 @@ impl<M: Fmi2Model> Clone for InstanceState<M> {
             model: self.model.clone(),
             inputs_set: self.inputs_set,
             outputs_stale: self.outputs_stale,
+            on_demand_fresh: self.on_demand_fresh,
             last_successful_time: self.last_successful_time,
             terminated: self.terminated,
         }
@@ -133,6 +139,7 @@ impl<M: Fmi2Model> Clone for InstanceState<M> {
         self.model.clone_from(&source.model);
         self.inputs_set = source.inputs_set;
         self.outputs_stale = source.outputs_stale;
+        self.on_demand_fresh = source.on_demand_fresh;
         self.last_successful_time = source.last_successful_time;
         self.terminated = source.terminated;
     }
@@ -153,7 +160,7 @@ pub fn model_magic<M: Fmi2Model>(base: u64) -> u64 {
     h | 1
 }
 
-/// The model's variable table, its handles and its GUID, as the model description writes them.
+/// The model's variable table, its handles and its GUID.
 pub struct Interface<M: Fmi2Model> {
     pub table: VariableTable,
     pub vars: M::Vars,
@@ -244,6 +251,7 @@ impl<M: Fmi2Model> Instance<M> {
             model: None,
             inputs_set: false,
             outputs_stale: true,
+            on_demand_fresh: false,
             last_successful_time: Time::ZERO,
             terminated: false,
         }
@@ -347,23 +355,31 @@ impl<M: Fmi2Model> Instance<M> {
         Ok(Status::Ok)
     }
 
-    /// Recalculates the outputs if they are stale (and the model exists).
-    fn refresh_outputs(&mut self, function: &str) -> Result<(), Failure> {
+    /// Recalculates the outputs if they are stale (and the model exists), and the on-demand
+    /// ones too when `on_demand` asks for them.
+    fn refresh_outputs(&mut self, function: &str, on_demand: bool) -> Result<(), Failure> {
         if self.state.fsm == FsmState::InitializationMode {
             self.ensure_model(function)?;
         }
+        let point = Point {
+            time: self.state.time,
+            inputs_set: self.state.inputs_set,
+        };
+        let Some(m) = self.state.model.as_mut() else {
+            return Ok(());
+        };
+        // A model that cannot compute its outputs from these inputs says why; the instance
+        // stays as it is, so a master may set other inputs and read again.
         if self.state.outputs_stale {
-            if let Some(m) = self.state.model.as_mut() {
-                let point = Point {
-                    time: self.state.time,
-                    inputs_set: self.state.inputs_set,
-                };
-                // A model that cannot compute its outputs from these inputs says why; the
-                // instance stays as it is, so a master may set other inputs and read again.
-                m.calculate_outputs(self.vars, &mut self.state.values, point)
-                    .map_err(|e| Failure::error(format!("{function}: {e}")))?;
-                self.state.outputs_stale = false;
-            }
+            m.calculate_outputs(self.vars, &mut self.state.values, point)
+                .map_err(|e| Failure::error(format!("{function}: {e}")))?;
+            self.state.outputs_stale = false;
+            self.state.on_demand_fresh = false;
+        }
+        if on_demand && !self.state.on_demand_fresh {
+            m.calculate_on_demand_outputs(self.vars, &mut self.state.values, point)
+                .map_err(|e| Failure::error(format!("{function}: {e}")))?;
+            self.state.on_demand_fresh = true;
         }
         Ok(())
     }
@@ -402,13 +418,24 @@ impl<M: Fmi2Model> Instance<M> {
         vrs: &[u32],
         mut out: impl FnMut(usize, f64),
     ) -> CallResult {
-        self.check_vrs(function, vrs, access)?;
+        // One pass over the packed slots checks the references and sees which outputs are
+        // asked for; the messages of a refusal are built apart, from the table.
+        let (mut ok, mut outputs, mut on_demand) = (true, false, false);
+        for &vr in vrs {
+            match self.table.slot(vr) {
+                Some(s) if s.access == access => {
+                    outputs |= s.is_output();
+                    on_demand |= s.role == Role::OnDemandOutput;
+                }
+                _ => ok = false,
+            }
+        }
+        if !ok {
+            return Err(self.refusal(function, vrs, access, None));
+        }
         // Inputs and parameters are read as set; only outputs need the model.
-        if vrs
-            .iter()
-            .any(|&vr| self.table.variables[vr as usize].causality == Causality::Output)
-        {
-            self.refresh_outputs(function)?;
+        if outputs {
+            self.refresh_outputs(function, on_demand)?;
         }
         if let Some(&vr) = vrs
             .iter()
@@ -428,19 +455,25 @@ impl<M: Fmi2Model> Instance<M> {
         Ok(Status::Ok)
     }
 
-    /// Sets values of one type, all or none: every value is checked before any is written.
-    /// `value(i)` is the i-th value as an f64.
-    pub fn set(
-        &mut self,
+    /// Why a get or set of these references is refused (a set's values by `value`): the
+    /// first reference that is unknown, of another type, not settable now or whose value is
+    /// out of its range, in the words of the table. Only called once the packed check of
+    /// [`Self::get`] or [`Self::set`] has failed.
+    #[cold]
+    #[inline(never)]
+    fn refusal(
+        &self,
         function: &str,
-        access: Access,
         vrs: &[u32],
-        value: impl Fn(usize) -> f64,
-    ) -> CallResult {
-        self.check_vrs(function, vrs, access)?;
+        access: Access,
+        value: Option<&dyn Fn(usize) -> f64>,
+    ) -> Failure {
+        if let Err(f) = self.check_vrs(function, vrs, access) {
+            return f;
+        }
         let after_init = self.state.fsm == FsmState::StepComplete;
-        let mut touches_parameter = false;
         for (i, &vr) in vrs.iter().enumerate() {
+            let Some(value) = value else { break };
             let v = &self.table.variables[vr as usize];
             let ok = if after_init {
                 v.settable_after_init()
@@ -456,14 +489,40 @@ impl<M: Fmi2Model> Instance<M> {
                     ),
                     (c, _) => format!("{} is {} and cannot be set", v.name, causality_phrase(c)),
                 };
-                return Err(Failure::error(format!(
-                    "{function}: value reference {vr}: {why}"
-                )));
+                return Failure::error(format!("{function}: value reference {vr}: {why}"));
             }
-            self.table
-                .check_value(v, value(i))
-                .map_err(|e| Failure::error(format!("{function}: {e}")))?;
-            touches_parameter |= v.causality == Causality::Parameter;
+            if let Err(e) = self.table.check_value(v, value(i)) {
+                return Failure::error(format!("{function}: {e}"));
+            }
+        }
+        Failure::error(format!("{function}: refused (internal: no reason found)"))
+    }
+
+    /// Sets values of one type, all or none: every value is checked before any is written.
+    /// `value(i)` is the i-th value as an f64.
+    pub fn set(
+        &mut self,
+        function: &str,
+        access: Access,
+        vrs: &[u32],
+        value: impl Fn(usize) -> f64,
+    ) -> CallResult {
+        let after_init = self.state.fsm == FsmState::StepComplete;
+        // One pass over the packed slots judges every reference and value (the type, whether
+        // it may be set now, its range), branch-free per value; then the values are written.
+        let (mut ok, mut touches_parameter, mut touches_input) = (true, false, false);
+        for (i, &vr) in vrs.iter().enumerate() {
+            match self.table.slot(vr) {
+                Some(s) => {
+                    ok &= (s.access == access) & s.settable(after_init) & s.accepts(value(i));
+                    touches_parameter |= s.role == Role::Parameter;
+                    touches_input |= s.role == Role::Input;
+                }
+                None => ok = false,
+            }
+        }
+        if !ok {
+            return Err(self.refusal(function, vrs, access, Some(&value)));
         }
         // Parameters may constrain each other (k3 > -1/T_a): the model judges the values as
         // they would stand after this call, before any is written.
@@ -488,12 +547,11 @@ impl<M: Fmi2Model> Instance<M> {
         }
         for (i, &vr) in vrs.iter().enumerate() {
             self.state.values.0[vr as usize] = value(i);
-            match self.table.variables[vr as usize].causality {
-                Causality::Input => self.state.inputs_set = true,
-                // A parameter changed before the end of initialization: rebuild the model.
-                _ if !after_init => self.state.model = None,
-                _ => {}
-            }
+        }
+        self.state.inputs_set |= touches_input;
+        if touches_parameter {
+            // A parameter changed before the end of initialization: rebuild the model.
+            self.state.model = None;
         }
         if !vrs.is_empty() {
             self.state.outputs_stale = true;

@@ -146,6 +146,19 @@ pub trait Fmi2Model: Clone + Send + Serialize + DeserializeOwned + 'static {
         point: Point,
     ) -> Result<(), String>;
 
+    /// Writes the outputs declared with [`TableBuilder::on_demand`] for the current point, as
+    /// [`Self::calculate_outputs`] writes the others (the same rules; called after it for the
+    /// same point), but only when a get asks for one of them: a master that never reads them
+    /// never pays for them.
+    fn calculate_on_demand_outputs(
+        &mut self,
+        _vars: &Self::Vars,
+        _values: &mut Values,
+        _point: Point,
+    ) -> Result<(), String> {
+        Ok(())
+    }
+
     /// Advances the model from `step.start` to `step.end` with the inputs held. Every step is
     /// a communication point: a sampled model commits the inputs as they stand, whether or not
     /// they were set since the last step. Must not allocate, lock or print, and its work must

@@ -1098,3 +1098,143 @@ fn the_handle_registry_is_the_only_thing_instances_share() {
         assert_eq!(h.get_real(VR_X).unwrap(), i as f64 * 2.0 * 0.1);
     }
 }
+
+/// A model with an on-demand output: `y = x`, `z = 2 x + u` on demand, counting its
+/// on-demand calculations.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+struct OnDemand {
+    x: f64,
+    on_demand_calls: u32,
+}
+
+impl Fmi2Model for OnDemand {
+    type Vars = (Vr, Vr, Vr);
+    fn info() -> ModelInfo {
+        ModelInfo {
+            model_name: "OnDemand",
+            model_identifier: "on_demand",
+            ..Integrator::info()
+        }
+    }
+    fn declare(t: &mut TableBuilder) -> (Vr, Vr, Vr) {
+        let u = t.real_input("u", "", 0.0, 1e6, "");
+        let y = t.real_output("y", "", Dependencies::None, "");
+        let z = t.real_output("z", "", Dependencies::AllInputs, "");
+        t.on_demand(&[z]);
+        (u, y, z)
+    }
+    fn instantiate(_: &Self::Vars, _: &Values, _: Time) -> Result<Self, String> {
+        Ok(OnDemand {
+            x: 1.0,
+            on_demand_calls: 0,
+        })
+    }
+    fn calculate_outputs(
+        &mut self,
+        v: &Self::Vars,
+        values: &mut Values,
+        _: Point,
+    ) -> Result<(), String> {
+        values.set_real(v.1, self.x);
+        Ok(())
+    }
+    fn calculate_on_demand_outputs(
+        &mut self,
+        v: &Self::Vars,
+        values: &mut Values,
+        _: Point,
+    ) -> Result<(), String> {
+        self.on_demand_calls += 1;
+        values.set_real(v.2, 2.0 * self.x + values.real(v.0));
+        Ok(())
+    }
+    fn do_step(&mut self, _: &Self::Vars, _: &mut Values, _: Step) -> Result<(), StepError> {
+        self.x += 1.0;
+        Ok(())
+    }
+}
+
+#[test]
+fn on_demand_outputs_are_calculated_when_asked_for_and_always_current() {
+    let h = Host::<OnDemand>::initialized("on-demand");
+    let calls = || h.instance().state.model.as_ref().unwrap().on_demand_calls;
+    let (u, y, z) = (0, 1, 2);
+    assert_eq!(h.get_real(y), Ok(1.0));
+    assert_eq!(
+        calls(),
+        0,
+        "a read of the other outputs does not compute them"
+    );
+    assert_eq!(h.get_real(z), Ok(2.0));
+    assert_eq!(h.get_real(z), Ok(2.0));
+    assert_eq!(calls(), 1, "computed once per point");
+    h.ok(h.set_real(u, 0.5));
+    assert_eq!(h.get_real(z), Ok(2.5), "a set makes them stale");
+    h.ok(h.step(0.0, 0.1));
+    assert_eq!(h.get_real(y), Ok(2.0));
+    assert_eq!(h.get_real(z), Ok(4.5), "a step makes them stale");
+    assert_eq!(calls(), 3);
+    // A state read back computes them again, to the same bits.
+    let mut st: crate::sys::fmi2FMUstate = std::ptr::null_mut();
+    h.ok(unsafe { ffi::get_fmu_state::<OnDemand>(h.c, &mut st) });
+    h.ok(h.step(0.1, 0.1));
+    assert_eq!(h.get_real(z), Ok(6.5));
+    h.ok(unsafe { ffi::set_fmu_state::<OnDemand>(h.c, st) });
+    assert_eq!(h.get_real(z), Ok(4.5));
+    h.ok(unsafe { ffi::free_fmu_state::<OnDemand>(h.c, &mut st) });
+}
+
+#[test]
+fn the_packed_check_of_a_set_accepts_exactly_what_the_table_accepts() {
+    static ITEMS: EnumType = EnumType {
+        name: "Three",
+        description: "",
+        items: &[("a", ""), ("b", ""), ("c", "")],
+    };
+    let mut b = TableBuilder::new();
+    b.real_input("u", "", 0.0, 1e6, "");
+    b.real_parameter("any", "", 1.0, ParamBounds::Any, "");
+    b.real_parameter("range", "", 1.0, ParamBounds::Range(0.5, 1e3), "");
+    b.integer_parameter("n", 3, 1, 10, "");
+    b.enum_parameter("e", &ITEMS, "");
+    let t = b.finish();
+    let reals = [
+        0.0,
+        -0.0,
+        0.5,
+        0.4999999999999999,
+        1e3,
+        1e3 + 1e-9,
+        1e6,
+        -1e6,
+        1e6 + 1.0,
+        1e308,
+        f64::MAX,
+        f64::MIN,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::NAN,
+        5e-324,
+    ];
+    let integers = [i32::MIN, -1, 0, 1, 2, 3, 4, 10, 11, i32::MAX].map(f64::from);
+    for (vr, var) in t.variables.iter().enumerate() {
+        let slot = t.slot(vr as u32).unwrap();
+        assert!(
+            slot.settable(false)
+                && (slot.role == crate::variables::Role::Input) == slot.settable(true)
+        );
+        let values: &[f64] = if slot.access == crate::variables::Access::Real {
+            &reals
+        } else {
+            &integers
+        };
+        for &x in values {
+            assert_eq!(
+                slot.accepts(x),
+                t.check_value(var, x).is_ok(),
+                "{} = {x}",
+                var.name
+            );
+        }
+    }
+}

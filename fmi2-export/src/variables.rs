@@ -202,6 +202,81 @@ impl Variable {
 pub struct VariableTable {
     pub variables: Vec<Variable>,
     pub enum_types: Vec<&'static EnumType>,
+    /// What a get or set needs of each variable, packed (value reference = index): built by
+    /// [`TableBuilder::finish`] from `variables`.
+    slots: Vec<Slot>,
+}
+
+/// What a variable is to a get or a set.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Role {
+    Parameter,
+    Input,
+    /// Written by `Fmi2Model::calculate_outputs`.
+    Output,
+    /// Written by `Fmi2Model::calculate_on_demand_outputs`, only when a get asks for it.
+    OnDemandOutput,
+}
+
+/// One variable as the get and set paths check it: 24 bytes, where a [`Variable`] is over 150
+/// and holds its strings behind pointers, so the checks of a set of 21 inputs stay in a few
+/// cache lines and inline. The messages of a refused call come from the [`Variable`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Slot {
+    /// The inclusive range a set value must lie in, as held in the value array (an f64):
+    /// for a Real its declared bounds within the finite range, for an Integer its bounds
+    /// within the i32 range, for an Enumeration 1 ..= the number of items. NaN is in none, so
+    /// `lo <= x && x <= hi` is [`VariableTable::check_value`] for every value a set can pass.
+    pub lo: f64,
+    pub hi: f64,
+    pub access: Access,
+    pub role: Role,
+}
+
+impl Slot {
+    fn of(v: &Variable, on_demand: bool) -> Slot {
+        let (lo, hi) = match v.ty {
+            VarType::Real { min, max, .. } => (
+                min.unwrap_or(f64::MIN).max(f64::MIN),
+                max.unwrap_or(f64::MAX).min(f64::MAX),
+            ),
+            VarType::Integer { min, max, .. } => (
+                f64::from(min.unwrap_or(i32::MIN)),
+                f64::from(max.unwrap_or(i32::MAX)),
+            ),
+            VarType::Enumeration { ty, .. } => (1.0, ty.items.len() as f64),
+        };
+        let role = match v.causality {
+            Causality::Parameter => Role::Parameter,
+            Causality::Input => Role::Input,
+            Causality::Output if on_demand => Role::OnDemandOutput,
+            Causality::Output => Role::Output,
+        };
+        Slot {
+            lo,
+            hi,
+            access: v.ty.access(),
+            role,
+        }
+    }
+
+    /// May a set in this phase (`after_init`: step complete) write this variable? Inputs
+    /// always, parameters before the end of initialization, outputs never (as
+    /// [`Variable::settable_before_init`] and [`Variable::settable_after_init`]).
+    #[inline(always)]
+    pub fn settable(&self, after_init: bool) -> bool {
+        self.role == Role::Input || (self.role == Role::Parameter && !after_init)
+    }
+
+    #[inline(always)]
+    pub fn accepts(&self, x: f64) -> bool {
+        self.lo <= x && x <= self.hi
+    }
+
+    #[inline(always)]
+    pub fn is_output(&self) -> bool {
+        matches!(self.role, Role::Output | Role::OnDemandOutput)
+    }
 }
 
 impl VariableTable {
@@ -211,6 +286,19 @@ impl VariableTable {
 
     pub fn is_empty(&self) -> bool {
         self.variables.is_empty()
+    }
+
+    /// The packed get/set view of a variable.
+    #[inline(always)]
+    pub(crate) fn slot(&self, vr: u32) -> Option<&Slot> {
+        self.slots.get(vr as usize)
+    }
+
+    /// Whether the output `vr` is computed on demand ([`TableBuilder::on_demand`]).
+    pub fn is_on_demand(&self, vr: Vr) -> bool {
+        self.slots
+            .get(vr)
+            .is_some_and(|s| s.role == Role::OnDemandOutput)
     }
 
     pub fn get(&self, vr: u32) -> Option<&Variable> {
@@ -297,6 +385,8 @@ impl VariableTable {
 #[derive(Debug, Default)]
 pub struct TableBuilder {
     table: VariableTable,
+    /// The outputs declared with [`TableBuilder::on_demand`].
+    on_demand: Vec<Vr>,
 }
 
 /// A value reference handed to the model (the variable's index in the table).
@@ -452,7 +542,23 @@ impl TableBuilder {
         })
     }
 
-    pub fn finish(self) -> VariableTable {
+    /// Marks outputs as computed on demand: by `Fmi2Model::calculate_on_demand_outputs`, and
+    /// only when a get asks for one of them (a plant's truth outputs, which a controller in
+    /// the loop never reads). Nothing of this shows in the model description.
+    pub fn on_demand(&mut self, vrs: &[Vr]) {
+        for &vr in vrs {
+            assert!(
+                self.table
+                    .variables
+                    .get(vr)
+                    .is_some_and(|v| v.causality == Causality::Output),
+                "on_demand: value reference {vr} is no output"
+            );
+            self.on_demand.push(vr);
+        }
+    }
+
+    pub fn finish(mut self) -> VariableTable {
         let names: Vec<&str> = self
             .table
             .variables
@@ -472,6 +578,9 @@ impl TableBuilder {
                 }
             }
         }
+        self.table.slots = (self.table.variables.iter().enumerate())
+            .map(|(vr, v)| Slot::of(v, self.on_demand.contains(&vr)))
+            .collect();
         self.table
     }
 }
