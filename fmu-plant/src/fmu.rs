@@ -308,6 +308,10 @@ impl Fmi2Model for PlantFmu {
                 &format!("Euler angle {n} without sensor noise (the state itself)"),
             )
         });
+        // The truth outputs, which a controller in the loop never reads: computed only when
+        // a get asks for one of them.
+        let truth = [f1, f2, f3, f1_d1, f1_d2, f2_d1, attitude_true];
+        t.on_demand(truth.as_flattened());
         Vars {
             u,
             d_tau,
@@ -350,10 +354,20 @@ impl Fmi2Model for PlantFmu {
         let x = *self.plant.state();
         let ticks = point.time.ticks();
         let noise = &self.noise;
-        v.set_real3(&vars.attitude_true, [x[0], x[1], x[2]]);
         v.set_real3(&vars.attitude, noise.measured(ticks, 0, [x[0], x[1], x[2]]));
         v.set_real3(&vars.omega, noise.measured(ticks, 3, [x[3], x[4], x[5]]));
         v.set_real3(&vars.tau, noise.measured(ticks, 6, [x[6], x[7], x[8]]));
+        Ok(())
+    }
+
+    fn calculate_on_demand_outputs(
+        &mut self,
+        vars: &Vars,
+        v: &mut Values,
+        _point: Point,
+    ) -> Result<(), String> {
+        let x = self.plant.state();
+        v.set_real3(&vars.attitude_true, [x[0], x[1], x[2]]);
         let truth = self
             .plant
             .checked_truth(v.real3(&vars.u), v.real3(&vars.d_tau))

@@ -480,6 +480,13 @@ impl Fmi2Model for RotorPlantFmu {
         );
         let response = t.enum_parameter("rotor.response", &RESPONSE, "what the rotor lag acts on");
         let (noise, gust) = declare_environment(t, &d);
+        // The truth and the rotors' state, which a controller in the loop never reads:
+        // computed only when a get asks for one of them.
+        for vrs in [f1, f2, f3, f1_d1, f1_d2, f2_d1, attitude_true, saturated] {
+            t.on_demand(&vrs);
+        }
+        t.on_demand(&rotor_speed);
+        t.on_demand(&rotor_thrust);
         Vars {
             u,
             d_tau,
@@ -521,6 +528,16 @@ impl Fmi2Model for RotorPlantFmu {
         v.set_real3(&vars.attitude, [m[0], m[1], m[2]]);
         v.set_real3(&vars.omega, [m[3], m[4], m[5]]);
         v.set_real3(&vars.tau, [m[6], m[7], m[8]]);
+        Ok(())
+    }
+
+    fn calculate_on_demand_outputs(
+        &mut self,
+        vars: &Vars,
+        v: &mut Values,
+        _point: Point,
+    ) -> Result<(), String> {
+        let p = &self.plant;
         v.set_real3(&vars.attitude_true, p.attitude());
         let i = inputs(vars, v);
         let truth = p.truth(&i).map_err(|e| e.to_string())?;
