@@ -129,7 +129,12 @@ pub struct Vars {
     bounds: [[Vr; 3]; 3],
     /// `[axis]`: the betas the observers use, HOSMDO1 beta0-3, HOSMDO2 beta0-2, HOSMDO3 beta0-2
     betas_used: [[Vr; 10]; 3],
+    /// The 21 inputs of a sample in [`Sample`] order: attitude, rates, torque, then per axis
+    /// the reference and its three derivatives.
+    sample_inputs: [Vr; SAMPLE_INPUTS],
 }
+
+const SAMPLE_INPUTS: usize = 21;
 
 /// Everything that evolves. Serialized as the controller and the virtual sensor's pending
 /// commands only: the ring is allocated at `delay_capacity` (up to 1e6 entries, 32 MB) and
@@ -141,11 +146,21 @@ pub struct ControllerFmu {
     /// The virtual torque sensor's ring of `delay_capacity` commands (empty with measured
     /// torque); the sensor holds its head and length.
     delay_buffer: Vec<CommandSample>,
-    /// The last evaluation of a new sample and the sample it was made for, so the commit in
-    /// `do_step` reuses it instead of computing it again. A cache: not serialized, since the
-    /// evaluation is pure and recomputing it gives the same bits.
-    pending: Option<(Sample, u64, Evaluation)>,
+    /// The last evaluation of a new sample, so the commit in `do_step` reuses it instead of
+    /// computing it again. A cache: not serialized, since the evaluation is pure and
+    /// recomputing it gives the same bits.
+    pending: Option<Pending>,
 }
+
+/// An evaluation and what it was made from: the 21 inputs in [`Sample`] order and the sample
+/// time, as bits (NaN-safe, and -0.0 differs from 0.0, as determinism requires).
+#[derive(Clone, Copy, Debug)]
+struct Pending {
+    key: [u64; KEY_LEN],
+    evaluation: Evaluation,
+}
+
+const KEY_LEN: usize = SAMPLE_INPUTS + 1;
 
 impl Clone for ControllerFmu {
     fn clone(&self) -> Self {
@@ -253,47 +268,38 @@ impl ControllerFmu {
         }
     }
 
-    /// The evaluation of the current inputs at `time`, reusing the cached one when the sample
-    /// is bit-identical.
+    /// The cache key of the current inputs at `time`, read straight from the values.
+    fn key(vars: &Vars, v: &Values, time: Time) -> [u64; KEY_LEN] {
+        let mut key = [0u64; KEY_LEN];
+        for (k, &vr) in key.iter_mut().zip(&vars.sample_inputs) {
+            *k = v.real(vr).to_bits();
+        }
+        key[SAMPLE_INPUTS] = time.seconds().to_bits();
+        key
+    }
+
+    /// The evaluation of the current inputs at `time`, held in the cache (where the commit
+    /// takes it from, by reference): the cached one when inputs and time are bit-identical.
     fn evaluation(
         &mut self,
         vars: &Vars,
         v: &Values,
         time: Time,
-    ) -> Result<Evaluation, ControlError> {
-        let sample = Self::sample(vars, v);
-        let t_bits = time.seconds().to_bits();
-        if let Some((s, t, e)) = &self.pending {
-            if *t == t_bits && same_bits(s, &sample) {
-                return Ok(*e);
-            }
+    ) -> Result<&Evaluation, ControlError> {
+        let key = Self::key(vars, v, time);
+        if !matches!(&self.pending, Some(p) if p.key == key) {
+            let evaluation = self.controller.evaluate(
+                &Self::sample(vars, v),
+                time.seconds(),
+                &self.delay_buffer,
+            )?;
+            self.pending = Some(Pending { key, evaluation });
         }
-        let e = self
-            .controller
-            .evaluate(&sample, time.seconds(), &self.delay_buffer)?;
-        self.pending = Some((sample, t_bits, e));
-        Ok(e)
+        match &self.pending {
+            Some(p) => Ok(&p.evaluation),
+            None => unreachable!("the cache was just filled"),
+        }
     }
-}
-
-/// Bitwise equality (NaN-safe, and -0.0 differs from 0.0), as determinism requires.
-fn same_bits(a: &Sample, b: &Sample) -> bool {
-    let flat = |s: &Sample| {
-        let mut x = [0u64; 21];
-        let mut i = 0;
-        for v in s.attitude.iter().chain(&s.body_rates).chain(&s.torque) {
-            x[i] = v.to_bits();
-            i += 1;
-        }
-        for r in &s.reference {
-            for v in [r.angle, r.d1, r.d2, r.d3] {
-                x[i] = v.to_bits();
-                i += 1;
-            }
-        }
-        x
-    };
-    flat(a) == flat(b)
 }
 
 fn bounds((min, max): (f64, f64)) -> ParamBounds {
@@ -408,13 +414,13 @@ impl Fmi2Model for ControllerFmu {
                           observers and actuator dynamics (FOPTD), sampled at the communication \
                           points",
             version: env!("CARGO_PKG_VERSION"),
+            guid: env!("FMU_GUID"),
             default_experiment: DefaultExperiment {
                 start_time: 0.0,
                 stop_time: 50.0,
                 step_size: 1e-3,
             },
         }
-            guid: env!("FMU_GUID"),
     }
 
     fn declare(t: &mut TableBuilder) -> Vars {
@@ -653,6 +659,8 @@ impl Fmi2Model for ControllerFmu {
                 )
             })
         });
+        // Fixed by the parameters, read by the curious: written only when asked for.
+        t.on_demand(betas_used.as_flattened());
         Vars {
             attitude,
             rates,
@@ -676,6 +684,12 @@ impl Fmi2Model for ControllerFmu {
             gain_rule,
             bounds,
             betas_used,
+            sample_inputs: std::array::from_fn(|i| match i {
+                0..=2 => attitude[i],
+                3..=5 => rates[i - 3],
+                6..=8 => torque[i - 6],
+                _ => reference[(i - 9) / 4][(i - 9) % 4],
+            }),
         }
     }
 
@@ -705,11 +719,6 @@ impl Fmi2Model for ControllerFmu {
         v: &mut Values,
         point: Point,
     ) -> Result<(), String> {
-        for (vrs, axis) in vars.betas_used.iter().zip(&self.controller.params().axes) {
-            for (vr, beta) in vrs.iter().zip(betas(axis)) {
-                v.set_real(*vr, beta);
-            }
-        }
         // Before the first committed sample (initialization mode included) the current
         // inputs are always the sample: there is nothing else the outputs could describe.
         if point.inputs_set || self.controller.samples_committed() == 0 {
@@ -723,16 +732,37 @@ impl Fmi2Model for ControllerFmu {
         Ok(())
     }
 
+    fn calculate_on_demand_outputs(
+        &mut self,
+        vars: &Vars,
+        v: &mut Values,
+        _point: Point,
+    ) -> Result<(), String> {
+        for (vrs, axis) in vars.betas_used.iter().zip(&self.controller.params().axes) {
+            for (vr, beta) in vrs.iter().zip(betas(axis)) {
+                v.set_real(*vr, beta);
+            }
+        }
+        Ok(())
+    }
+
     fn do_step(&mut self, vars: &Vars, v: &mut Values, step: Step) -> Result<(), StepError> {
         // Nothing has changed when any of these fails: evaluate is pure, commit is all or
-        // nothing, and a failed advance is undone.
-        let e = self.evaluation(vars, v, step.start).map_err(step_error)?;
-        let before = self.controller;
+        // nothing, and a failed advance is undone. Only the explicit schemes' advance does
+        // anything (and so can fail): the controller is copied for the undo only for them.
+        self.evaluation(vars, v, step.start).map_err(step_error)?;
+        let Some(Pending { evaluation, .. }) = &self.pending else {
+            unreachable!("evaluation fills the cache")
+        };
+        let before =
+            (self.controller.params().discretization.is_explicit()).then_some(self.controller);
         self.controller
-            .commit(&e, &mut self.delay_buffer)
+            .commit(evaluation, &mut self.delay_buffer)
             .map_err(step_error)?;
         if let Err(err) = self.controller.advance(step.h()) {
-            self.controller = before;
+            if let Some(before) = before {
+                self.controller = before;
+            }
             return Err(step_error(err));
         }
         self.pending = None;
@@ -1020,11 +1050,30 @@ mod tests {
         c.do_step(&vars, &mut v, ms_step(1)).unwrap();
     }
 
+    /// `do_step` copies the controller for the undo of a failed advance only for the explicit
+    /// schemes: with `implicit` the core's advance must change nothing (and so cannot fail).
+    #[test]
+    fn advance_does_nothing_with_the_implicit_scheme() {
+        let (vars, _, mut v) = setup();
+        let mut c = ControllerFmu::instantiate(&vars, &v, Time::ZERO).unwrap();
+        for k in 0..20 {
+            set_sane_inputs(&vars, &mut v, k);
+            c.do_step(&vars, &mut v, ms_step(k)).unwrap();
+            let before = c.controller;
+            c.controller.advance(1e-3).unwrap();
+            assert_eq!(c.controller, before, "step {k}");
+        }
+    }
+
     #[test]
     fn the_betas_in_use_are_the_rules() {
         let (vars, _, mut v) = setup();
         let used = |c: &mut ControllerFmu, v: &mut Values| {
-            read(c, &vars, v, Time::ZERO, true);
+            let point = Point {
+                time: Time::ZERO,
+                inputs_set: true,
+            };
+            c.calculate_on_demand_outputs(&vars, v, point).unwrap();
             vars.betas_used.map(|axis| axis.map(|vr| v.real(vr)))
         };
         let mut c = ControllerFmu::instantiate(&vars, &v, Time::ZERO).unwrap();
