@@ -11,6 +11,16 @@
 //! * neither path allocates per step: a counting global allocator sees zero allocations over
 //!   1000 steps after warm-up. On failure it prints the backtrace of the first allocation.
 //!
+//! `controller_calls/*` times pieces of the FMI path alone: `fmi2SetReal` of the 21 inputs,
+//! `fmi2GetReal` of u when the outputs are current, and a whole instance's life with default
+//! parameters (`fmi2Instantiate`, `fmi2SetupExperiment`, `fmi2EnterInitializationMode`,
+//! `fmi2ExitInitializationMode`, `fmi2FreeInstance`), whose allocations the binary prints
+//! before Criterion runs (the first instantiation in a process builds the variable table the
+//! later ones share, so it is counted apart).
+//!
+//! It also prints fmi / core from the fastest of 200 interleaved blocks of 1000 steps of each
+//! path, a ratio that the load of a shared machine moves far less than Criterion's.
+//!
 //! Run: `cargo bench -p fmu-controller --bench controller_do_step`.
 
 use std::alloc::{GlobalAlloc, Layout, System};
@@ -325,7 +335,154 @@ fn check_no_allocations(samples: &[[f64; N_INPUTS]]) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// The ratio on a loaded machine
+
+/// Blocks of this many steps, FMI and core alternating.
+const BLOCK: usize = 1000;
+const BLOCKS: usize = 200;
+
+/// fmi / core per discretization from the fastest of `BLOCKS` interleaved blocks of `BLOCK`
+/// steps each: other jobs on the machine only ever add time, and alternating the two paths
+/// block by block exposes both to the same load, where Criterion times them seconds apart.
+fn print_interleaved_ratios(samples: &[[f64; N_INPUTS]]) {
+    for (name, item, scheme) in SCHEMES {
+        let mut fmi = FmiController::new(item);
+        let mut core = CoreController::new(scheme);
+        let (mut it_f, mut it_c) = (samples.iter().cycle(), samples.iter().cycle());
+        let (mut best_f, mut best_c) = (f64::INFINITY, f64::INFINITY);
+        for _ in 0..BLOCKS {
+            let began = std::time::Instant::now();
+            for x in it_f.by_ref().take(BLOCK) {
+                black_box(fmi.step(black_box(x)));
+            }
+            best_f = best_f.min(began.elapsed().as_secs_f64());
+            let began = std::time::Instant::now();
+            for x in it_c.by_ref().take(BLOCK) {
+                black_box(core.step(black_box(x)));
+            }
+            best_c = best_c.min(began.elapsed().as_secs_f64());
+        }
+        let us = |s: f64| s / BLOCK as f64 * 1e6;
+        println!(
+            "interleaved {name}: fmi {:.3} us, core {:.3} us per step, fmi / core {:.2}x",
+            us(best_f),
+            us(best_c),
+            best_f / best_c
+        );
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// A whole instance's life
+
+struct Life {
+    name: std::ffi::CString,
+    guid: std::ffi::CString,
+    callbacks: Box<fmi2_export::sys::fmi2CallbackFunctions>,
+}
+
+impl Life {
+    fn new() -> Self {
+        // From the committed description, so that nothing of the model is built before the
+        // first life.
+        let xml = std::fs::read_to_string(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../modelDescription/HosmdoAttitudeController.xml"
+        ))
+        .expect("the committed model description");
+        let at = xml.find(" guid=\"").expect("a guid attribute") + 7;
+        let guid = xml[at..at + xml[at..].find('"').unwrap()].to_string();
+        Life {
+            name: std::ffi::CString::new("controller").unwrap(),
+            guid: std::ffi::CString::new(guid).unwrap(),
+            callbacks: Box::new(fmi2_export::sys::fmi2CallbackFunctions {
+                logger: Some(fmi2_export::sys::logger::callback_logger_handler),
+                allocateMemory: None,
+                freeMemory: None,
+                stepFinished: None,
+                componentEnvironment: std::ptr::null_mut(),
+            }),
+        }
+    }
+
+    /// Instantiate, set up, initialize with the defaults, free.
+    fn cycle(&self) {
+        use fmi2_export::ffi;
+        type M = ControllerFmu;
+        // SAFETY: valid strings and callbacks that outlive the instance; the handle is used
+        // only while live.
+        unsafe {
+            let c = ffi::instantiate::<M>(
+                self.name.as_ptr(),
+                fmi2_export::sys::fmi2Type_fmi2CoSimulation,
+                self.guid.as_ptr(),
+                std::ptr::null(),
+                &*self.callbacks,
+                0,
+                0,
+            );
+            assert!(!c.is_null(), "fmi2Instantiate failed");
+            check(
+                ffi::setup_experiment::<M>(c, 0, 0.0, 0.0, 0, 0.0),
+                "fmi2SetupExperiment",
+            );
+            check(
+                ffi::enter_initialization_mode::<M>(c),
+                "fmi2EnterInitializationMode",
+            );
+            check(
+                ffi::exit_initialization_mode::<M>(c),
+                "fmi2ExitInitializationMode",
+            );
+            ffi::free_instance::<M>(black_box(c));
+        }
+    }
+}
+
+/// Allocations of the first instance's life in this process and of each later one.
+fn print_life_allocations() {
+    let life = Life::new();
+    for which in ["first", "later"] {
+        let before = allocations();
+        let began = std::time::Instant::now();
+        life.cycle();
+        let took = began.elapsed();
+        let after = allocations();
+        println!(
+            "an instance's life (instantiate .. free, defaults), {which}: {:.1} us, {} allocations ({} bytes)",
+            took.as_secs_f64() * 1e6,
+            after.0 - before.0,
+            after.1 - before.1
+        );
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
 // Benchmarks
+
+fn call_benches(c: &mut Criterion, samples: &[[f64; N_INPUTS]]) {
+    let mut group = c.benchmark_group("controller_calls");
+    group.bench_function("set_21_inputs", |b| {
+        let mut fmi = FmiController::new(1);
+        let mut it = samples.iter().cycle();
+        b.iter(|| {
+            let x = black_box(it.next().unwrap());
+            check(fmi.fmu.set_real(&fmi.inputs, x), "fmi2SetReal")
+        });
+    });
+    group.bench_function("get_u_current", |b| {
+        let mut fmi = FmiController::new(1);
+        fmi.step(&samples[0]);
+        let mut u = [0.0; 3];
+        check(fmi.fmu.get_real(&fmi.u, &mut u), "fmi2GetReal");
+        b.iter(|| check(fmi.fmu.get_real(&fmi.u, black_box(&mut u)), "fmi2GetReal"));
+    });
+    group.bench_function("instance_life", |b| {
+        let life = Life::new();
+        b.iter(|| life.cycle());
+    });
+    group.finish();
+}
 
 fn benches(c: &mut Criterion, samples: &[[f64; N_INPUTS]]) {
     for (name, item, scheme) in SCHEMES {
@@ -345,10 +502,14 @@ fn benches(c: &mut Criterion, samples: &[[f64; N_INPUTS]]) {
 }
 
 fn main() {
+    // First, so that the first life is the process's first instantiation.
+    print_life_allocations();
     let samples = trajectory();
     check_same_math(&samples);
     check_no_allocations(&samples);
+    print_interleaved_ratios(&samples);
     let mut c = Criterion::default().configure_from_args();
     benches(&mut c, &samples);
+    call_benches(&mut c, &samples);
     c.final_summary();
 }

@@ -8,9 +8,12 @@
 //! to the controller does.
 //!
 //! `physics/step` is the plain `QuadrotorPlant::step` with the same inputs and
-//! `physics/step+truth` adds the lumped-disturbance outputs that `fmi2GetReal` recomputes
-//! after every step (all outputs are refreshed together), so the FMI layer's own overhead is
-//! the difference between the first and the last.
+//! `physics/step+truth` adds the lumped-disturbance (truth) outputs. They are on-demand
+//! outputs: a get of the 9 measured ones no longer computes them, so the FMI layer's own
+//! overhead is the difference between the first and `physics/step`. Before Criterion runs, the
+//! binary prints that ratio from the fastest of 200 interleaved blocks of 1000 steps of each
+//! path (a shared machine's load moves it far less than Criterion's figures taken seconds
+//! apart).
 //!
 //! Run: `CARGO_TARGET_DIR=/tmp/target-bench cargo bench -p fmu-plant`.
 
@@ -88,8 +91,45 @@ impl FmiPlant {
     }
 }
 
+/// fmi2 / physics from the fastest of interleaved blocks (see the module's documentation).
+fn print_interleaved_ratio(cmds: &[[f64; 3]]) {
+    const BLOCK: i64 = 1000;
+    let mut fmi = FmiPlant::new();
+    let mut y = [0.0; 9];
+    let mut plant = QuadrotorPlant::new(PlantParams::default(), 0).unwrap();
+    let (mut k_f, mut k_p) = (0i64, 0i64);
+    let (mut best_f, mut best_p) = (f64::INFINITY, f64::INFINITY);
+    for _ in 0..200 {
+        let began = std::time::Instant::now();
+        for _ in 0..BLOCK {
+            let u = law(&cmds[k_f as usize % N_CMD], &y);
+            fmi.step(black_box(&u), &mut y);
+            k_f += 1;
+        }
+        best_f = best_f.min(began.elapsed().as_secs_f64());
+        let began = std::time::Instant::now();
+        for _ in 0..BLOCK {
+            let u = law(&cmds[k_p as usize % N_CMD], plant.state());
+            plant
+                .step(k_p * H_TICKS, H_TICKS, black_box(u), [0.0; 3])
+                .unwrap();
+            k_p += 1;
+            black_box(plant.state());
+        }
+        best_p = best_p.min(began.elapsed().as_secs_f64());
+    }
+    let us = |s: f64| s / BLOCK as f64 * 1e6;
+    println!(
+        "interleaved: fmi2/set_u+do_step+get_9 {:.3} us, physics/step {:.3} us, ratio {:.2}x",
+        us(best_f),
+        us(best_p),
+        best_f / best_p
+    );
+}
+
 fn bench(c: &mut Criterion) {
     let cmds = commands();
+    print_interleaved_ratio(&cmds);
     let d_tau = [0.0; 3];
     let mut g = c.benchmark_group("plant_1ms");
 
