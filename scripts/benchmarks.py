@@ -13,6 +13,11 @@ A second table gives the latency distribution of each FMU's ``fmi2DoStep`` over 
 scenario per controller discretization, from ssprun's ``--realtime`` statistics (paced so fast
 that it never waits).
 
+A third table is the controller's worst case: the latency of ``fmi2GetReal(u)`` plus
+``fmi2DoStep`` at every point of the scenario per discretization (the Criterion-free bench
+``cargo bench -p fmu-controller --bench controller_worst_case``, which replays the controller
+inputs ssprun recorded here, bit for bit), with the iteration bound the code guarantees.
+
 Each figure of the first table is the minimum over ``--repeat`` runs (the machine's load only ever adds time).
 ``--fine`` adds the 0.1 ms step. The Criterion bench `cargo bench -p ssprun --bench stepping`
 gives ssprun's loop against a hand-written loop over the same binaries (the floor).
@@ -22,6 +27,7 @@ gives ssprun's loop against a hand-written loop over the same binaries (the floo
 from __future__ import annotations
 
 import argparse
+import os
 import pathlib
 import re
 import subprocess
@@ -103,6 +109,28 @@ def latency_table() -> str:
     return "\n".join(lines) + "\n"
 
 
+WORST_CASE_DIR = cosim.ROOT / "target" / "worst-case"
+
+
+def worst_case_table() -> str:
+    """Records each discretization's scenario (the controller's 21 inputs and u) with ssprun,
+    then runs the replaying bench on them."""
+    WORST_CASE_DIR.mkdir(parents=True, exist_ok=True)
+    bench = ["cargo", "bench", "-q", "-p", "fmu-controller", "--bench", "controller_worst_case"]
+    signals = subprocess.run(bench + ["--", "--signals"], check=True, capture_output=True, text=True,
+                             cwd=cosim.ROOT).stdout.strip()
+    for disc in cosim.DISCRETIZATIONS:
+        subprocess.run([str(ssprun_master.binary("release")), "run", str(ssprun_master.SSP), "--quiet",
+                        "--set", f"controller.discretization={disc}", "--signals", signals,
+                        "--output", str(WORST_CASE_DIR / f"{disc}.csv")], check=True)
+    out = subprocess.run(bench, check=True, capture_output=True, text=True, cwd=cosim.ROOT,
+                         env={**os.environ, "WORST_CASE_DIR": str(WORST_CASE_DIR)}).stdout
+    kept = [line for line in out.splitlines() if line.startswith(("|", "bound"))]
+    return ("The controller's fmi2GetReal(u) + fmi2DoStep over 50 s at 1 ms, 5 runs each "
+            "(`cargo bench -p fmu-controller --bench controller_worst_case`):\n\n"
+            + "\n".join(kept[1:]) + "\n\n" + kept[0] + "\n")
+
+
 def table(step: float, rows: list[tuple[str, float, float]]) -> str:
     steps = int(round(STOP / step))
     base = rows[0][2]
@@ -119,6 +147,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--repeat", type=int, default=3, help="runs per master and step (minimum kept)")
     ap.add_argument("--fine", action="store_true", help="also the 0.1 ms step")
+    ap.add_argument("--no-worst-case", action="store_true", help="skip the controller's worst-case table")
     ap.add_argument("--out", type=pathlib.Path, default=cosim.ROOT / "out" / "benchmarks.md")
     args = ap.parse_args()
     if not ssprun_master.SSP.exists():
@@ -128,6 +157,8 @@ def main() -> None:
         print(f"step {step * 1e3:g} ms:", file=sys.stderr, flush=True)
         text += table(step, measure(step, args.repeat)) + "\n"
     text += latency_table()
+    if not args.no_worst_case:
+        text += "\n" + worst_case_table()
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(text)
     print(text, end="")
