@@ -3,8 +3,15 @@
 //! called through the `fmi-sys` types) that does only what the coupling needs: get the
 //! reference and the plant, set the controller, get u, set it on the plant, step all three.
 //!
+//! A third loop calls the same crates directly, without FMI: the reference's trajectory, the
+//! controller core's `update` and the plant's physics step, with the SSP's d_tau and the
+//! defaults, so the floor over it is what FMI itself costs the whole system. Only this bench
+//! sees model code (ssprun never does): the plant crate as a dev-dependency, and the
+//! reference's `trajectory.rs` compiled in as a module, since a second FMU crate would bring a
+//! second copy of the exported `fmi2*` symbols.
+//!
 //! `cargo bench -p ssprun --bench stepping` (needs `cargo xtask dist`). Loading and
-//! initialization are outside the timed region in both.
+//! initialization are outside the timed region in all three.
 
 use std::ffi::CString;
 use std::path::{Path, PathBuf};
@@ -17,6 +24,11 @@ use ssprun::master::NoRecorder;
 use ssprun::model_description::ModelDescription;
 use ssprun::system::Value;
 use ssprun::{Algorithm, Settings, Simulation, System};
+
+/// The reference FMU's trajectory, the same source file (no FMI in it).
+#[path = "../../fmu-reference/src/trajectory.rs"]
+#[allow(dead_code)]
+mod trajectory;
 
 const H: f64 = 1e-3;
 /// Coupled steps per benchmark iteration: long enough that the first, cache-cold steps of a
@@ -223,6 +235,64 @@ impl Floor {
     }
 }
 
+/// The same coupling over the crates called directly.
+struct Direct {
+    reference: trajectory::Trajectory,
+    controller: hosmdo_control::AttitudeController,
+    plant: fmu_plant::physics::QuadrotorPlant,
+    d_tau: [f64; 3],
+}
+
+impl Direct {
+    fn new(system: &System) -> Direct {
+        let ci = system.component_index("plant").unwrap();
+        let bound = |name: &str| {
+            system
+                .assignments
+                .iter()
+                .find_map(|a| match a.value {
+                    Value::Real(x) if a.var.0 == ci && system.variable(a.var).name == name => {
+                        Some(x)
+                    }
+                    _ => None,
+                })
+                .unwrap_or(0.0)
+        };
+        Direct {
+            reference: trajectory::Trajectory::Paper,
+            controller: hosmdo_control::AttitudeController::new(Default::default()).unwrap(),
+            plant: fmu_plant::physics::QuadrotorPlant::new(Default::default(), 0).unwrap(),
+            d_tau: [bound("d_tau_x"), bound("d_tau_y"), bound("d_tau_z")],
+        }
+    }
+
+    fn run(&mut self, steps: u64) -> Duration {
+        let h_ticks = fmu_plant::physics::TICKS_PER_SECOND / 1000;
+        let started = Instant::now();
+        for k in 0..steps {
+            let t = k as f64 * H;
+            let jets = self.reference.at(t);
+            let x = *self.plant.state();
+            let sample = hosmdo_control::Sample {
+                attitude: [x[0], x[1], x[2]],
+                body_rates: [x[3], x[4], x[5]],
+                torque: [x[6], x[7], x[8]],
+                reference: jets.map(|j| hosmdo_control::AxisReference {
+                    angle: j[0],
+                    d1: j[1],
+                    d2: j[2],
+                    d3: j[3],
+                }),
+            };
+            let u = self.controller.update(&sample, t, H, &mut []).unwrap().u;
+            self.plant
+                .step(k as i64 * h_ticks, h_ticks, u, self.d_tau)
+                .unwrap();
+        }
+        started.elapsed()
+    }
+}
+
 fn coupled_step(c: &mut Criterion) {
     let path = ssp();
     assert!(
@@ -251,6 +321,12 @@ fn coupled_step(c: &mut Criterion) {
         b.iter_custom(|iters| {
             let system = System::load(&path, &[], &[]).unwrap();
             Floor::new(&system).run(iters * STEPS)
+        })
+    });
+    group.bench_function("crates called directly", |b| {
+        b.iter_custom(|iters| {
+            let system = System::load(&path, &[], &[]).unwrap();
+            Direct::new(&system).run(iters * STEPS)
         })
     });
     group.finish();
