@@ -149,6 +149,11 @@ fn main() {
         println!("{}", signals());
         return;
     }
+    // `cargo test --benches` runs bench binaries without `--bench`: nothing to time then.
+    if !std::env::args().any(|a| a == "--bench") {
+        println!("controller_worst_case: run it with `cargo bench`");
+        return;
+    }
     let dir = std::env::var_os("WORST_CASE_DIR")
         .map(PathBuf::from)
         .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/worst-case"));
