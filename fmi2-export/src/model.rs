@@ -14,6 +14,12 @@ pub struct ModelInfo {
     pub model_identifier: &'static str,
     pub description: &'static str,
     pub version: &'static str,
+    /// The GUID of the committed `modelDescription/<model_name>.xml`, fixed when the binary is
+    /// built (an FMU crate's build script reads it with
+    /// `fmi2-export/build/committed_guid.rs`), so no instantiation hashes a description.
+    /// [`crate::check_committed_model_description`] fails when it is not the GUID the
+    /// variable table generates.
+    pub guid: &'static str,
     /// `DefaultExperiment`.
     pub default_experiment: DefaultExperiment,
 }
@@ -139,6 +145,19 @@ pub trait Fmi2Model: Clone + Send + Serialize + DeserializeOwned + 'static {
         values: &mut Values,
         point: Point,
     ) -> Result<(), String>;
+
+    /// Writes the outputs declared with [`TableBuilder::on_demand`] for the current point, as
+    /// [`Self::calculate_outputs`] writes the others (the same rules; called after it for the
+    /// same point), but only when a get asks for one of them: a master that never reads them
+    /// never pays for them.
+    fn calculate_on_demand_outputs(
+        &mut self,
+        _vars: &Self::Vars,
+        _values: &mut Values,
+        _point: Point,
+    ) -> Result<(), String> {
+        Ok(())
+    }
 
     /// Advances the model from `step.start` to `step.end` with the inputs held. Every step is
     /// a communication point: a sampled model commits the inputs as they stand, whether or not

@@ -82,6 +82,7 @@ impl Fmi2Model for Integrator {
             model_identifier: "integrator",
             description: "test",
             version: "0",
+            guid: "{test-model-without-a-committed-description}",
             default_experiment: DefaultExperiment {
                 start_time: 0.0,
                 stop_time: 1.0,
@@ -234,7 +235,7 @@ impl Fmi2Model for Panicky {
 struct Host<M: Fmi2Model> {
     c: fmi2Component,
     name: String,
-    guid: String,
+    guid: &'static str,
     _callbacks: Box<fmi2CallbackFunctions>,
     _model: std::marker::PhantomData<M>,
 }
@@ -265,7 +266,7 @@ impl<M: Fmi2Model> Host<M> {
         install_recorder();
         let guid = Interface::<M>::new().guid;
         let cb = callbacks();
-        let c = unsafe { instantiate::<M>(name, &guid, &cb, false) };
+        let c = unsafe { instantiate::<M>(name, guid, &cb, false) };
         assert!(!c.is_null(), "instantiate {name}: {:?}", logs_of(name));
         Host {
             c,
@@ -550,7 +551,7 @@ fn freed_double_freed_and_foreign_handles_are_refused_without_touching_memory() 
     install_recorder();
     let guid = Interface::<Integrator>::new().guid;
     let cb = callbacks();
-    let c = unsafe { instantiate::<Integrator>("freed", &guid, &cb, false) };
+    let c = unsafe { instantiate::<Integrator>("freed", guid, &cb, false) };
     assert!(!c.is_null());
     unsafe {
         ffi::free_instance::<Integrator>(c);
@@ -577,7 +578,7 @@ fn a_stale_handle_does_not_drive_the_instance_made_after_it() {
     install_recorder();
     let guid = Interface::<Integrator>::new().guid;
     let cb = callbacks();
-    let stale = unsafe { instantiate::<Integrator>("stale", &guid, &cb, false) };
+    let stale = unsafe { instantiate::<Integrator>("stale", guid, &cb, false) };
     unsafe { ffi::free_instance::<Integrator>(stale) };
     let fresh: Vec<Host<Integrator>> = (0..50).map(|i| Host::new(&format!("fresh{i}"))).collect();
     unsafe {
@@ -594,7 +595,7 @@ fn instantiate_checks_every_argument_before_building_anything() {
     unsafe {
         for (name, why) in [("  \t", "blank"), ("", "empty")] {
             assert!(
-                instantiate::<Integrator>(name, &guid, &cb, false).is_null(),
+                instantiate::<Integrator>(name, guid, &cb, false).is_null(),
                 "{why}"
             );
         }
@@ -604,7 +605,7 @@ fn instantiate_checks_every_argument_before_building_anything() {
             .unwrap()
             .contains("Wrong GUID {0}"));
         let name = CString::new("me").unwrap();
-        let g = CString::new(guid.clone()).unwrap();
+        let g = CString::new(guid).unwrap();
         let no_cb = ffi::instantiate::<Integrator>(
             name.as_ptr(),
             fmi2Type_fmi2CoSimulation,
@@ -726,7 +727,7 @@ fn a_panic_in_any_model_function_becomes_a_logged_error_of_that_instance_only() 
                                 // A state made while the model was sane, then judged.
                                 let bytes = {
                                     let st = &h.instance().state;
-                                    state::serialize(st, &h.guid).unwrap()
+                                    state::serialize(st, h.guid).unwrap()
                                 };
                                 h.restore_bytes(&bytes)
                             }
@@ -926,7 +927,7 @@ fn serialized_state_round_trips_bit_exactly_and_its_size_is_exact() {
     let bytes = h.serialize();
     assert_eq!(
         bytes.len(),
-        state::serialized_size(&h.instance().state, &h.guid).unwrap()
+        state::serialized_size(&h.instance().state, h.guid).unwrap()
     );
     h.ok(h.step(0.1, 0.1));
     let after_two = h.get_real(VR_X).unwrap();
@@ -964,7 +965,7 @@ fn foreign_or_damaged_bytes_are_refused_with_the_reason() {
     let h = Host::<Integrator>::initialized("damaged");
     let bytes = h.serialize();
     let refuse = |b: &[u8], why: &str| {
-        let e = state::deserialize::<Integrator>(b, &h.guid).unwrap_err();
+        let e = state::deserialize::<Integrator>(b, h.guid).unwrap_err();
         assert!(e.contains(why), "expected {why:?} in {e:?}");
     };
     let mut wrong_magic = bytes.clone();
@@ -1095,5 +1096,145 @@ fn the_handle_registry_is_the_only_thing_instances_share() {
     }
     for (i, h) in hosts.iter().enumerate() {
         assert_eq!(h.get_real(VR_X).unwrap(), i as f64 * 2.0 * 0.1);
+    }
+}
+
+/// A model with an on-demand output: `y = x`, `z = 2 x + u` on demand, counting its
+/// on-demand calculations.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+struct OnDemand {
+    x: f64,
+    on_demand_calls: u32,
+}
+
+impl Fmi2Model for OnDemand {
+    type Vars = (Vr, Vr, Vr);
+    fn info() -> ModelInfo {
+        ModelInfo {
+            model_name: "OnDemand",
+            model_identifier: "on_demand",
+            ..Integrator::info()
+        }
+    }
+    fn declare(t: &mut TableBuilder) -> (Vr, Vr, Vr) {
+        let u = t.real_input("u", "", 0.0, 1e6, "");
+        let y = t.real_output("y", "", Dependencies::None, "");
+        let z = t.real_output("z", "", Dependencies::AllInputs, "");
+        t.on_demand(&[z]);
+        (u, y, z)
+    }
+    fn instantiate(_: &Self::Vars, _: &Values, _: Time) -> Result<Self, String> {
+        Ok(OnDemand {
+            x: 1.0,
+            on_demand_calls: 0,
+        })
+    }
+    fn calculate_outputs(
+        &mut self,
+        v: &Self::Vars,
+        values: &mut Values,
+        _: Point,
+    ) -> Result<(), String> {
+        values.set_real(v.1, self.x);
+        Ok(())
+    }
+    fn calculate_on_demand_outputs(
+        &mut self,
+        v: &Self::Vars,
+        values: &mut Values,
+        _: Point,
+    ) -> Result<(), String> {
+        self.on_demand_calls += 1;
+        values.set_real(v.2, 2.0 * self.x + values.real(v.0));
+        Ok(())
+    }
+    fn do_step(&mut self, _: &Self::Vars, _: &mut Values, _: Step) -> Result<(), StepError> {
+        self.x += 1.0;
+        Ok(())
+    }
+}
+
+#[test]
+fn on_demand_outputs_are_calculated_when_asked_for_and_always_current() {
+    let h = Host::<OnDemand>::initialized("on-demand");
+    let calls = || h.instance().state.model.as_ref().unwrap().on_demand_calls;
+    let (u, y, z) = (0, 1, 2);
+    assert_eq!(h.get_real(y), Ok(1.0));
+    assert_eq!(
+        calls(),
+        0,
+        "a read of the other outputs does not compute them"
+    );
+    assert_eq!(h.get_real(z), Ok(2.0));
+    assert_eq!(h.get_real(z), Ok(2.0));
+    assert_eq!(calls(), 1, "computed once per point");
+    h.ok(h.set_real(u, 0.5));
+    assert_eq!(h.get_real(z), Ok(2.5), "a set makes them stale");
+    h.ok(h.step(0.0, 0.1));
+    assert_eq!(h.get_real(y), Ok(2.0));
+    assert_eq!(h.get_real(z), Ok(4.5), "a step makes them stale");
+    assert_eq!(calls(), 3);
+    // A state read back computes them again, to the same bits.
+    let mut st: crate::sys::fmi2FMUstate = std::ptr::null_mut();
+    h.ok(unsafe { ffi::get_fmu_state::<OnDemand>(h.c, &mut st) });
+    h.ok(h.step(0.1, 0.1));
+    assert_eq!(h.get_real(z), Ok(6.5));
+    h.ok(unsafe { ffi::set_fmu_state::<OnDemand>(h.c, st) });
+    assert_eq!(h.get_real(z), Ok(4.5));
+    h.ok(unsafe { ffi::free_fmu_state::<OnDemand>(h.c, &mut st) });
+}
+
+#[test]
+fn the_packed_check_of_a_set_accepts_exactly_what_the_table_accepts() {
+    static ITEMS: EnumType = EnumType {
+        name: "Three",
+        description: "",
+        items: &[("a", ""), ("b", ""), ("c", "")],
+    };
+    let mut b = TableBuilder::new();
+    b.real_input("u", "", 0.0, 1e6, "");
+    b.real_parameter("any", "", 1.0, ParamBounds::Any, "");
+    b.real_parameter("range", "", 1.0, ParamBounds::Range(0.5, 1e3), "");
+    b.integer_parameter("n", 3, 1, 10, "");
+    b.enum_parameter("e", &ITEMS, "");
+    let t = b.finish();
+    let reals = [
+        0.0,
+        -0.0,
+        0.5,
+        0.4999999999999999,
+        1e3,
+        1e3 + 1e-9,
+        1e6,
+        -1e6,
+        1e6 + 1.0,
+        1e308,
+        f64::MAX,
+        f64::MIN,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::NAN,
+        5e-324,
+    ];
+    let integers = [i32::MIN, -1, 0, 1, 2, 3, 4, 10, 11, i32::MAX].map(f64::from);
+    for (vr, var) in t.variables.iter().enumerate() {
+        let slot = t.slot(vr as u32).unwrap();
+        assert!(
+            slot.settable(false)
+                && (slot.role == crate::variables::Role::Input) == slot.settable(true)
+        );
+        let values: &[f64] = if slot.access == crate::variables::Access::Real {
+            &reals
+        } else {
+            &integers
+        };
+        for &x in values {
+            assert_eq!(
+                slot.accepts(x),
+                t.check_value(var, x).is_ok(),
+                "{} = {x}",
+                var.name
+            );
+        }
     }
 }

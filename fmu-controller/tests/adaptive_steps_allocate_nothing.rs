@@ -63,6 +63,9 @@ fn run(steps: i64) -> (Vec<u64>, Vec<f64>, u64) {
             inputs_set: false,
         };
         c.calculate_outputs(&vars, &mut values, after).unwrap();
+        // The betas in use are on-demand outputs: a get of one computes them.
+        c.calculate_on_demand_outputs(&vars, &mut values, after)
+            .unwrap();
         betas.push(values.real(top));
     }
     (u, betas, allocations() - before)
