@@ -18,8 +18,6 @@ echo "== cargo xtask dist"
 cargo xtask dist
 echo "== cargo xtask dist --debug"
 cargo xtask dist --debug
-echo "== cargo build --release -p ssprun (the studies run their cases through the release build)"
-cargo build --release -p ssprun
 echo "== cargo test (unit tests, then integration tests against target/fmu)"
 cargo test --workspace --quiet
 # Every later stage runs even if one fails, so one CI run reports everything.

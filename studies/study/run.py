@@ -20,8 +20,10 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 
 def ssprun_binary(explicit: str | None) -> str:
-    """--ssprun, else $SSPRUN, else the release build of this checkout, else ssprun on PATH."""
-    for candidate in (explicit, os.environ.get("SSPRUN"), ROOT / "target" / "release" / "ssprun"):
+    """--ssprun, else $SSPRUN, else this checkout's release build, else its debug build (what
+    `cargo test` builds; the FMUs are release builds either way), else ssprun on PATH."""
+    for candidate in (explicit, os.environ.get("SSPRUN"), ROOT / "target" / "release" / "ssprun",
+                      ROOT / "target" / "debug" / "ssprun"):
         if candidate and pathlib.Path(candidate).is_file():
             return str(pathlib.Path(candidate).resolve())
     found = shutil.which("ssprun")

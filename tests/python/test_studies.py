@@ -26,13 +26,17 @@ sys.path.insert(0, str(ROOT / "studies"))
 sys.path.insert(0, str(ROOT / "scripts"))
 
 from study import metrics, spec, store  # noqa: E402
+from study import run as study_run  # noqa: E402
 
 SSP = ROOT / "target" / "fmu" / "QuadrotorAttitudeLoop.ssp"
-SSPRUN = ROOT / "target" / "release" / "ssprun"
 STUDY_SH = ROOT / "scripts" / "study.sh"
-
-pytestmark = pytest.mark.skipif(not (SSP.exists() and SSPRUN.exists()),
-                                reason="needs `cargo xtask dist` and `cargo build --release -p ssprun`")
+try:
+    # The runner's own choice: the release build, else the debug build `cargo test` leaves.
+    SSPRUN = pathlib.Path(study_run.ssprun_binary(None))
+except spec.StudyError as e:
+    pytest.fail(str(e), pytrace=False)
+if not SSP.exists():
+    pytest.fail(f"{SSP} is missing: run `cargo xtask dist` first", pytrace=False)
 
 #: Six cases of 10 s: one diverges (the reduced controller at T_a = 0.7 s), two are refused by
 #: the plant (a negative time constant), three run to the end.
