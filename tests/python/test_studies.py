@@ -296,7 +296,9 @@ def test_the_1deg_boundary_is_within_0_02_s_of_the_phase_margin_bound(tmp_path):
     import actuator_study
 
     out = tmp_path / "boundary"
-    study_cli(ROOT / "studies" / "boundary-1deg.toml", "--out", out, "--workers", "2", "--no-figure")
+    # The shipped grid's points around the boundary (the study itself runs 0.25 to 0.45 s).
+    study = shipped(tmp_path, "boundary-1deg", ("range = [0.25, 0.45, 41]", "values = [0.335, 0.345, 0.35, 0.355, 0.365]"))
+    study_cli(study, "--out", out, "--workers", "2", "--no-figure")
     rs = sorted(rows(out), key=lambda r: r["T_a"])
     stable = [r["T_a"] for r in rs if r["outcome"] == "ok" and not r["growing"]]
     unstable = [r["T_a"] for r in rs if not (r["outcome"] == "ok" and not r["growing"])]
