@@ -13,7 +13,6 @@ its plant model J, T_a, t_d, to match the plant).
 from __future__ import annotations
 
 import argparse
-import ctypes
 import math
 import shutil
 import sys
@@ -68,24 +67,16 @@ class Plant:
     def __init__(self, fmu: Path, unzipdir: str, params: dict[str, float | int], stop: float = 100.0,
                  name: str = "plant"):
         from fmpy import read_model_description
-        from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
-        from fmpy.fmi2 import fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE, calloc, free
-        from fmpy.logging import addLoggerProxy
+        from fmpy.fmi2 import FMU2Slave
+
+        import fmpy_logging
 
         self.md = read_model_description(str(fmu))
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
         self.types = {v.name: v.type for v in self.md.modelVariables}
         self.log: list[str] = []
-
-        def logger(_env, _instance, status, _category, message):
-            self.log.append(f"[{status}] {message.decode(errors='replace')}")
-
-        self._callbacks = fmi2CallbackFunctions()
-        self._logger = fmi2CallbackLoggerTYPE(logger)
-        self._callbacks.logger = self._logger
-        self._callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        self._callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        addLoggerProxy(ctypes.byref(self._callbacks))
+        self._callbacks = fmpy_logging.callbacks(
+            lambda status, _category, message: self.log.append(f"[{status}] {message}"))
         self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=unzipdir,
                              modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
         self.fmu.instantiate(callbacks=self._callbacks)

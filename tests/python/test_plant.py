@@ -17,13 +17,13 @@ from __future__ import annotations
 
 import math
 import sys
-from ctypes import byref
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts"))
 
 import plant_reference as ref  # noqa: E402
 
@@ -64,31 +64,16 @@ class Plant:
     """One FMU instance with a capturing logger, stepped in integer nanoseconds."""
 
     def __init__(self, plant_fmu, start_values: dict | None = None, start_ticks: int = 0):
-        from fmpy import calloc, free
-        from fmpy.fmi2 import (
-            FMU2Slave,
-            fmi2CallbackAllocateMemoryTYPE,
-            fmi2CallbackFreeMemoryTYPE,
-            fmi2CallbackFunctions,
-            fmi2CallbackLoggerTYPE,
-        )
-        from fmpy.logging import addLoggerProxy
+        from fmpy.fmi2 import FMU2Slave
+
+        import fmpy_logging
 
         md, unzip_dir = plant_fmu
         self.vr = {v.name: v.valueReference for v in md.modelVariables}
         self.types = {v.name: v.type for v in md.modelVariables}
         self.log: list[tuple[int, str, str]] = []  # (status, category, message)
-
-        def logger(_env, _name, status, category, message):
-            self.log.append((status, category.decode(), message.decode()))
-
-        cb = fmi2CallbackFunctions()
-        cb.logger = fmi2CallbackLoggerTYPE(logger)
-        cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        addLoggerProxy(byref(cb))
+        cb = fmpy_logging.callbacks(lambda status, category, message: self.log.append((status, category, message)))
         self._callbacks = cb  # keep the ctypes objects alive as long as the instance
-        self._logger = logger
 
         self.fmu = FMU2Slave(
             guid=md.guid,
