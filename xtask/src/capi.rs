@@ -9,15 +9,15 @@
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
 
-use crate::{cargo, read, Metadata};
+use crate::{cargo_build_to_ship, read, Metadata};
 
 const CRATE: &str = "hosmdo-capi";
 const HEADER: &str = "hosmdo_capi.h";
 
 /// Builds and packages the C library; returns the archive's path.
 pub fn dist(meta: &Metadata) -> Result<PathBuf, String> {
-    let status = cargo()
-        .args(["build", "--release", "--lib", "-p", CRATE])
+    let status = cargo_build_to_ship(&meta.workspace_root)
+        .args(["--release", "--lib", "-p", CRATE])
         .status()
         .map_err(|e| format!("cannot run cargo build: {e}"))?;
     if !status.success() {

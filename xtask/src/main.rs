@@ -101,6 +101,31 @@ fn cargo() -> Command {
     Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()))
 }
 
+/// `cargo build` for what we ship (the release FMUs, the C library): dependencies' panic
+/// locations embed their source paths under the cargo home (`/home/me/.cargo/registry/src/..`),
+/// and the workspace's own could embed the checkout's; both are remapped so that no binary we
+/// ship names a folder of the machine that built it. Debug builds keep real paths for debugging.
+/// RUSTFLAGS overrides `build.rustflags` from cargo's configuration, so flags set there are
+/// not seen by these builds; flags set in RUSTFLAGS are kept.
+fn cargo_build_to_ship(workspace_root: &Path) -> Command {
+    let cargo_home = std::env::var_os("CARGO_HOME")
+        .map(PathBuf::from)
+        .or_else(|| std::env::var_os("HOME").map(|h| PathBuf::from(h).join(".cargo")));
+    let mut flags = std::env::var("RUSTFLAGS").unwrap_or_default();
+    if let Some(home) = cargo_home {
+        flags.push_str(&format!(" --remap-path-prefix={}=/cargo", home.display()));
+    }
+    flags.push_str(&format!(
+        " --remap-path-prefix={}=.",
+        workspace_root.display()
+    ));
+    let mut build = cargo();
+    build.env_remove("CARGO_ENCODED_RUSTFLAGS");
+    build.env("RUSTFLAGS", flags.trim());
+    build.arg("build");
+    build
+}
+
 fn metadata() -> Result<Metadata, String> {
     let out = cargo()
         .args(["metadata", "--format-version", "1", "--no-deps"])
@@ -142,8 +167,15 @@ fn dist(profile: Profile) -> Result<(), String> {
     if crates.is_empty() {
         return Err("no workspace package declares [package.metadata.fmu] model-name".into());
     }
-    let mut build = cargo();
-    build.args(["build", "--lib"]);
+    let mut build = match profile {
+        Profile::Release => cargo_build_to_ship(&meta.workspace_root),
+        Profile::Debug => {
+            let mut build = cargo();
+            build.arg("build");
+            build
+        }
+    };
+    build.arg("--lib");
     if let Profile::Release = profile {
         build.arg("--release");
     }
